@@ -1,0 +1,39 @@
+// Aerodynamic settings of a model file's [aero] table.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/common/status.h"
+
+namespace aeromu::aero {
+
+enum class Theory {
+  kStrip,        ///< Theodorsen strip theory (2-D sections, no finite-span effect).
+  kLiftingLine,  ///< Reissner-type unsteady lifting line (Eqs. 5-7).
+};
+
+const char* TheoryName(Theory theory);  // "strip" | "lifting-line"
+StatusOr<Theory> ParseTheory(const std::string& name);
+
+/// Which induced-downwash kernel the lifting line uses (physics.md §3.2).
+enum class WakeKernel {
+  kPseudoSteady,       ///< K = 1/dy: trailing vortices without phase lag (Prandtl at every k).
+  kOscillatingTrailing ///< K = J(nu|dy|)/dy: streamwise vortices of strength ~ e^{-i nu xi}.
+};
+
+struct AeroSettings {
+  Theory theory = Theory::kStrip;
+  double density = 1.225;                     ///< rho [kg/m^3]
+  std::optional<double> reference_semichord;  ///< b in k = omega b / u [m]; default mean semichord.
+  int terms = 7;                              ///< N, Fourier terms of the circulation, Eq. (5).
+  double k_max = 2.0;                         ///< Upper end of the reduced-frequency table.
+  int k_points = 60;                          ///< Table size.
+  WakeKernel kernel = WakeKernel::kOscillatingTrailing;
+  /// Include the apparent-mass load of the induced downwash (physics.md §3.2(3)).
+  bool induced_apparent_mass = false;
+
+  Status Validate() const;  // names the key, e.g. "aero.terms = 0: must be >= 1"
+};
+
+}  // namespace aeromu::aero

@@ -1,0 +1,51 @@
+// Tabulated aerodynamic frequency responses over reduced frequency, built once
+// per model and interpolated (the paper: "computed for a discrete set of reduced
+// frequencies, from which intermediate values are obtained by interpolation").
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/aero/aero_settings.h"
+#include "core/aero/generalized_forces.h"
+#include "core/common/status.h"
+#include "core/structure/modal_model.h"
+#include "core/structure/wing_structure.h"
+
+namespace aeromu::aero {
+
+class AeroTable {
+ public:
+  /// Tabulates A(ik), a(ik) (and, for the lifting line, the decomposition of
+  /// Eqs. 6-7) on a k-grid over [0, k_max]; k_max = max(settings.k_max, k_max_at_least).
+  static StatusOr<AeroTable> Build(const structure::WingStructure& wing,
+                                   const structure::ModalModel& modal,
+                                   const AeroSettings& settings,
+                                   double k_max_at_least = 0.0);
+
+  /// Interpolated A, a at 0 <= k <= k_max; kOutOfRange outside the table.
+  StatusOr<GeneralizedForces> Evaluate(double k) const;
+  /// Interpolated decomposition (lifting line only; kFailedPrecondition for strip).
+  /// Evaluate(k) equals EvaluateDecomposition(k)->Assemble() to round-off.
+  StatusOr<CirculationDecomposition> EvaluateDecomposition(double k) const;
+
+  Theory theory() const;
+  double b_ref() const;   ///< Reference semichord [m].
+  double k_max() const;
+  int num_modes() const;
+  const std::vector<double>& k_grid() const;
+  std::size_t MemoryBytes() const;  ///< Approximate heap use, for the cache bound.
+
+  AeroTable(AeroTable&&) noexcept;
+  AeroTable& operator=(AeroTable&&) noexcept;
+  ~AeroTable();
+
+ private:
+  struct Impl;
+  explicit AeroTable(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace aeromu::aero

@@ -1,0 +1,35 @@
+// Reissner-type unsteady lifting line for a slender cantilever wing (Eqs. 5-7).
+// The spanwise circulation of every aerodynamic mode m (vibration modes and the
+// flap mode) is a truncated Fourier series, Eq. (5),
+//   Gamma_m(y, k) = u sum_{n=1..N} gamma_mn(k) phi_n(y),
+//   phi_n(y) = sin((2n-1) theta), y = L cos(theta), theta in [0, pi/2],
+// so phi_n(L) = 0 and phi_1 = sqrt(1 - y^2/L^2) is the elliptic loading; the wing
+// root is a reflection plane. The series is collocated at N stations for each k.
+// See docs/lifting-line.md for the kernel and why.
+#pragma once
+
+#include "core/aero/aero_settings.h"
+#include "core/aero/generalized_forces.h"
+#include "core/common/status.h"
+#include "core/structure/modal_model.h"
+#include "core/structure/wing_structure.h"
+
+namespace aeromu::aero {
+
+struct LiftingLineOptions {
+  int terms = 7;  ///< N in Eq. (5).
+  WakeKernel kernel = WakeKernel::kOscillatingTrailing;
+  bool induced_apparent_mass = false;  ///< See AeroSettings.
+  int quadrature_points = 64;          ///< Gauss points per sub-interval of the downwash integral.
+  Status Validate() const;
+};
+
+/// gamma_mn(k), A0(k), a0(k) and V(k) (hence A_mn, a_n) at reference reduced
+/// frequency k = omega b_ref / u >= 0, per dynamic pressure.
+StatusOr<CirculationDecomposition> ComputeLiftingLine(const structure::WingStructure& wing,
+                                                      const structure::ModalModel& modal,
+                                                      double b_ref,
+                                                      double k,
+                                                      const LiftingLineOptions& options);
+
+}  // namespace aeromu::aero

@@ -1,0 +1,1 @@
+aeromu_library(NAME common SOURCES status.cc)

@@ -1,0 +1,2 @@
+file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+aeromu_library(NAME mu SOURCES ${_src} PUBLIC_DEPS aeromu::common Eigen3::Eigen)

@@ -1,0 +1,23 @@
+// In-vacuum modal analysis of the beam model: K phi = omega^2 M phi, solved by
+// shift-invert Lanczos on the sparse FE matrices (CHOLMOD factorisation), and the
+// modal model of Eqs. (1)-(2) (mass-normalised modes, f, C).
+#pragma once
+
+#include "core/common/status.h"
+#include "core/structure/modal_model.h"
+#include "core/structure/wing_structure.h"
+
+namespace aeromu::structure {
+
+struct ModalOptions {
+  int num_modes = 0;         ///< Modes to keep; 0 takes WingStructure::modes.
+  double tolerance = 1e-10;  ///< Relative eigen-residual of the Lanczos solve.
+  Status Validate() const;
+};
+
+/// Assembles the beam FE model of `wing`, solves for the lowest modes and builds
+/// the modal model. Fails with kInvalidArgument (wing.Validate()), kNumericalIssue
+/// (K or M not positive definite), kNotConverged.
+StatusOr<ModalModel> ComputeModalModel(const WingStructure& wing, const ModalOptions& options = {});
+
+}  // namespace aeromu::structure

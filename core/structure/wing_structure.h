@@ -1,0 +1,74 @@
+// The structural description of a slender cantilever wing, as read from a model
+// file (shared/contracts/model-format.md). SI units: m, kg, s, N, rad.
+// Chordwise positions are fractions of the local chord aft of the leading edge
+// unless the field says metres.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/status.h"
+
+namespace aeromu::structure {
+
+/// Section properties at one spanwise station; linear between stations.
+struct Station {
+  double y = 0.0;             ///< Spanwise position [m], root at 0.
+  double chord = 0.0;         ///< [m]
+  double elastic_axis = 0.0;  ///< Fraction of chord aft of the leading edge.
+  double mass_axis = 0.0;     ///< Section centre of mass, fraction of chord.
+  double mass = 0.0;          ///< [kg/m], includes the flap's mass.
+  double inertia = 0.0;       ///< Torsional mass moment about the elastic axis [kg m^2/m].
+  double EI = 0.0;            ///< Bending stiffness [N m^2].
+  double GJ = 0.0;            ///< Torsional stiffness [N m^2].
+};
+
+/// A concentrated mass (hinge fitting, servo, marker).
+struct PointMass {
+  double y = 0.0;        ///< [m]
+  double x = 0.0;        ///< [m] aft of the local leading edge.
+  double mass = 0.0;     ///< [kg]
+  double inertia = 0.0;  ///< Pitch inertia about its own centre [kg m^2].
+};
+
+/// Trailing-edge flap. Its mass is already inside Station::mass; these fields
+/// only locate it, so that the flap rotation gives the inertial term f of Eq. (1).
+struct Flap {
+  double y_start = 0.0;  ///< [m]
+  double y_end = 0.0;    ///< [m]
+  double hinge = 0.0;    ///< Hinge line, fraction of chord.
+  double mass = 0.0;     ///< Flap mass per span [kg/m].
+  std::optional<double> mass_axis;  ///< Flap centre of mass, fraction of chord (default: flap mid-chord).
+  std::optional<double> inertia;    ///< Flap pitch inertia about its own c.m. [kg m^2/m]
+                                    ///< (default: uniform plate, mass (flap chord)^2 / 12).
+};
+
+/// A sensor reads the out-of-plane deflection z [m] of the wing section at a point
+/// (rigid chordwise section: z = w - (x - x_ea) theta; the flap's rotation is not added).
+struct Sensor {
+  std::string name;
+  double y = 0.0;  ///< [m]
+  double x = 0.0;  ///< [m] aft of the local leading edge.
+};
+
+/// Cantilever wing, clamped at y = 0.
+struct WingStructure {
+  double semispan = 0.0;        ///< L [m]
+  int elements = 20;            ///< Beam finite elements along the span.
+  int modes = 6;                ///< In-vacuum modes kept, M in Eq. (1).
+  double modal_damping = 0.0;   ///< Uniform modal damping ratio zeta, Eq. (1).
+  std::vector<Station> stations;
+  std::vector<PointMass> point_masses;
+  std::optional<Flap> flap;
+  std::vector<Sensor> sensors;
+
+  /// Section properties at y, linearly interpolated between stations.
+  Station SectionAt(double y) const;
+
+  /// Checks ranges and ordering; the message names the key (e.g.
+  /// "structure.stations[2].EI = -1: must be > 0").
+  Status Validate() const;
+};
+
+}  // namespace aeromu::structure

@@ -1,0 +1,1 @@
+# idl: see issue 4

@@ -1,0 +1,4 @@
+add_subdirectory(core)
+if(AEROMU_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,6 @@
+add_subdirectory(common)
+add_subdirectory(structure)
+add_subdirectory(aero)
+add_subdirectory(aeroelastic)
+add_subdirectory(robust)
+add_subdirectory(io)
