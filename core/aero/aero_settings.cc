@@ -1,0 +1,35 @@
+#include "core/aero/aero_settings.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace aeromu::aero {
+
+const char* TheoryName(Theory theory) {
+  return theory == Theory::kStrip ? "strip" : "lifting-line";
+}
+
+StatusOr<Theory> ParseTheory(const std::string& name) {
+  if (name == "strip") return Theory::kStrip;
+  if (name == "lifting-line") return Theory::kLiftingLine;
+  return InvalidArgument("aero.theory = \"" + name + "\": must be \"strip\" or \"lifting-line\"");
+}
+
+Status AeroSettings::Validate() const {
+  auto bad = [](const std::string& key, double v, const char* why) {
+    std::ostringstream os;
+    os << key << " = " << v << ": " << why;
+    return InvalidArgument(os.str());
+  };
+  if (!(std::isfinite(density) && density > 0.0)) return bad("aero.density", density, "must be > 0");
+  if (reference_semichord &&
+      !(std::isfinite(*reference_semichord) && *reference_semichord > 0.0))
+    return bad("aero.reference_semichord", *reference_semichord, "must be > 0");
+  if (terms < 1 || terms > 64) return bad("aero.terms", terms, "must be in [1, 64]");
+  if (!(std::isfinite(k_max) && k_max > 0.0 && k_max <= 100.0))
+    return bad("aero.k_max", k_max, "must be in (0, 100]");
+  if (k_points < 4 || k_points > 10000) return bad("aero.k_points", k_points, "must be in [4, 10000]");
+  return Status::Ok();
+}
+
+}  // namespace aeromu::aero
