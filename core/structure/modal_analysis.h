@@ -9,9 +9,17 @@
 
 namespace aeromu::structure {
 
+/// Which eigensolver ComputeModalModel uses.
+enum class EigenSolverKind {
+  kAuto,    ///< Sparse shift-invert Lanczos unless the model is too small for it.
+  kSparse,  ///< Always the CHOLMOD + Spectra shift-invert Lanczos.
+  kDense,   ///< Dense generalised eigensolver, O(n^3): small models, reference.
+};
+
 struct ModalOptions {
   int num_modes = 0;         ///< Modes to keep; 0 takes WingStructure::modes.
   double tolerance = 1e-10;  ///< Relative eigen-residual of the Lanczos solve.
+  EigenSolverKind solver = EigenSolverKind::kAuto;
   Status Validate() const;
 };
 

@@ -1,0 +1,159 @@
+// Section interpolation and input validation of the wing description
+// (shared/contracts/model-format.md).
+#include "core/structure/wing_structure.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace aeromu::structure {
+namespace {
+
+std::string FormatValue(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
+// "structure.stations[2].EI = -1: must be > 0"
+Status Bad(const std::string& key, double value, const std::string& why) {
+  return InvalidArgument(key + " = " + FormatValue(value) + ": " + why);
+}
+
+Status RequireFinite(const std::string& key, double v) {
+  return std::isfinite(v) ? Status::Ok() : Bad(key, v, "must be a finite number");
+}
+
+Status RequirePositive(const std::string& key, double v) {
+  AEROMU_RETURN_IF_ERROR(RequireFinite(key, v));
+  return v > 0.0 ? Status::Ok() : Bad(key, v, "must be > 0");
+}
+
+Status RequireNonNegative(const std::string& key, double v) {
+  AEROMU_RETURN_IF_ERROR(RequireFinite(key, v));
+  return v >= 0.0 ? Status::Ok() : Bad(key, v, "must be >= 0");
+}
+
+Status RequireFraction(const std::string& key, double v) {
+  AEROMU_RETURN_IF_ERROR(RequireFinite(key, v));
+  return (v >= 0.0 && v <= 1.0) ? Status::Ok() : Bad(key, v, "must be in [0, 1] (fraction of chord)");
+}
+
+Status RequireInSpan(const std::string& key, double v, double semispan) {
+  AEROMU_RETURN_IF_ERROR(RequireFinite(key, v));
+  return (v >= 0.0 && v <= semispan)
+             ? Status::Ok()
+             : Bad(key, v, "must be within the span [0, " + FormatValue(semispan) + "]");
+}
+
+Status ValidateStation(const Station& s, int i) {
+  const std::string p = "structure.stations[" + std::to_string(i) + "].";
+  AEROMU_RETURN_IF_ERROR(RequireFinite(p + "y", s.y));
+  AEROMU_RETURN_IF_ERROR(RequirePositive(p + "chord", s.chord));
+  AEROMU_RETURN_IF_ERROR(RequireFraction(p + "elastic_axis", s.elastic_axis));
+  AEROMU_RETURN_IF_ERROR(RequireFraction(p + "mass_axis", s.mass_axis));
+  AEROMU_RETURN_IF_ERROR(RequirePositive(p + "mass", s.mass));
+  AEROMU_RETURN_IF_ERROR(RequirePositive(p + "inertia", s.inertia));
+  AEROMU_RETURN_IF_ERROR(RequirePositive(p + "EI", s.EI));
+  AEROMU_RETURN_IF_ERROR(RequirePositive(p + "GJ", s.GJ));
+  return Status::Ok();
+}
+
+}  // namespace
+
+// Linear interpolation between the bracketing stations (model-format.md:
+// "properties vary linearly between stations"); constant outside.
+Station WingStructure::SectionAt(double y) const {
+  if (stations.empty()) return Station{};
+  if (y <= stations.front().y) return stations.front();
+  if (y >= stations.back().y) return stations.back();
+  const auto hi = std::upper_bound(stations.begin(), stations.end(), y,
+                                   [](double v, const Station& s) { return v < s.y; });
+  const Station& b = *hi;
+  const Station& a = *(hi - 1);
+  const double t = (y - a.y) / (b.y - a.y);
+  auto lerp = [t](double u, double v) { return u + t * (v - u); };
+  Station s;
+  s.y = y;
+  s.chord = lerp(a.chord, b.chord);
+  s.elastic_axis = lerp(a.elastic_axis, b.elastic_axis);
+  s.mass_axis = lerp(a.mass_axis, b.mass_axis);
+  s.mass = lerp(a.mass, b.mass);
+  s.inertia = lerp(a.inertia, b.inertia);
+  s.EI = lerp(a.EI, b.EI);
+  s.GJ = lerp(a.GJ, b.GJ);
+  return s;
+}
+
+Status WingStructure::Validate() const {
+  AEROMU_RETURN_IF_ERROR(RequirePositive("structure.semispan", semispan));
+  if (elements < 1) return Bad("structure.elements", elements, "must be >= 1");
+  if (modes < 1 || modes > 3 * elements) {
+    return Bad("structure.modes", modes,
+               "must be in [1, 3 * elements] = [1, " + std::to_string(3 * elements) + "]");
+  }
+  AEROMU_RETURN_IF_ERROR(RequireFinite("structure.modal_damping", modal_damping));
+  if (modal_damping < 0.0 || modal_damping >= 1.0) {
+    return Bad("structure.modal_damping", modal_damping, "must be in [0, 1)");
+  }
+
+  if (stations.size() < 2) {
+    return Bad("structure.stations", static_cast<double>(stations.size()),
+               "at least 2 stations are needed (root and tip)");
+  }
+  for (int i = 0; i < static_cast<int>(stations.size()); ++i) {
+    AEROMU_RETURN_IF_ERROR(ValidateStation(stations[i], i));
+    if (i > 0 && !(stations[i].y > stations[i - 1].y)) {
+      return Bad("structure.stations[" + std::to_string(i) + "].y", stations[i].y,
+                 "stations must be in ascending y");
+    }
+  }
+  // The ends must coincide with root and tip; allow round-off of a decimal file.
+  const double tol = 1e-9 * semispan;
+  if (std::abs(stations.front().y) > tol) {
+    return Bad("structure.stations[0].y", stations.front().y, "the first station must be at the root, y = 0");
+  }
+  if (std::abs(stations.back().y - semispan) > tol) {
+    return Bad("structure.stations[" + std::to_string(stations.size() - 1) + "].y", stations.back().y,
+               "the last station must be at the tip, y = semispan = " + FormatValue(semispan));
+  }
+
+  for (int i = 0; i < static_cast<int>(point_masses.size()); ++i) {
+    const PointMass& pm = point_masses[i];
+    const std::string p = "structure.point_masses[" + std::to_string(i) + "].";
+    AEROMU_RETURN_IF_ERROR(RequireInSpan(p + "y", pm.y, semispan));
+    AEROMU_RETURN_IF_ERROR(RequireFinite(p + "x", pm.x));
+    AEROMU_RETURN_IF_ERROR(RequireNonNegative(p + "mass", pm.mass));
+    AEROMU_RETURN_IF_ERROR(RequireNonNegative(p + "inertia", pm.inertia));
+  }
+
+  if (flap) {
+    const Flap& f = *flap;
+    AEROMU_RETURN_IF_ERROR(RequireInSpan("flap.y_start", f.y_start, semispan));
+    AEROMU_RETURN_IF_ERROR(RequireInSpan("flap.y_end", f.y_end, semispan));
+    if (!(f.y_start < f.y_end)) {
+      return Bad("flap.y_end", f.y_end, "must be > flap.y_start = " + FormatValue(f.y_start));
+    }
+    AEROMU_RETURN_IF_ERROR(RequireFraction("flap.hinge", f.hinge));
+    AEROMU_RETURN_IF_ERROR(RequireNonNegative("flap.mass", f.mass));
+    if (f.mass_axis) AEROMU_RETURN_IF_ERROR(RequireFraction("flap.mass_axis", *f.mass_axis));
+    if (f.inertia) AEROMU_RETURN_IF_ERROR(RequireNonNegative("flap.inertia", *f.inertia));
+  }
+
+  std::set<std::string> names;
+  for (int i = 0; i < static_cast<int>(sensors.size()); ++i) {
+    const Sensor& s = sensors[i];
+    const std::string p = "sensors[" + std::to_string(i) + "].";
+    if (s.name.empty()) return InvalidArgument(p + "name is empty: every sensor needs a name");
+    if (!names.insert(s.name).second) {
+      return InvalidArgument(p + "name = \"" + s.name + "\": sensor names must be unique");
+    }
+    AEROMU_RETURN_IF_ERROR(RequireInSpan(p + "y", s.y, semispan));
+    AEROMU_RETURN_IF_ERROR(RequireFinite(p + "x", s.x));
+  }
+  return Status::Ok();
+}
+
+}  // namespace aeromu::structure
