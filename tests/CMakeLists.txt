@@ -1,4 +1,7 @@
 add_subdirectory(core)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/idl/CMakeLists.txt)
+  add_subdirectory(idl)
+endif()
 if(AEROMU_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -1,0 +1,26 @@
+// Flap-to-sensor frequency responses g_j(i omega, u) = y_j / delta (Eqs. 3-4).
+#pragma once
+
+#include <complex>
+#include <vector>
+
+#include "core/aeroelastic/aeroelastic_system.h"
+
+namespace aeromu::aeroelastic {
+
+struct FrfResult {
+  double speed_m_s = 0.0;
+  std::vector<double> frequency_hz;
+  /// g(s, i) = y_s / delta at frequency_hz[i] [m/rad], one row per sensor.
+  Eigen::MatrixXcd g;
+  std::vector<std::string> sensor_names;
+};
+
+/// y / delta = C Q(i omega, u)^{-1} q(i omega, u) for every frequency and the
+/// sensors `sensor_rows` (indices into system.C; empty = all).
+StatusOr<FrfResult> ComputeFrf(const AeroelasticSystem& system,
+                               double speed_m_s,
+                               const std::vector<double>& frequency_hz,
+                               const std::vector<int>& sensor_rows = {});
+
+}  // namespace aeromu::aeroelastic

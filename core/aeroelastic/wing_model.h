@@ -1,0 +1,18 @@
+// A complete wing model as read from a model file: structure, flap, sensors and
+// aerodynamic settings (shared/contracts/model-format.md).
+#pragma once
+
+#include <string>
+
+#include "core/aero/aero_settings.h"
+#include "core/structure/wing_structure.h"
+
+namespace aeromu::aeroelastic {
+
+struct WingModel {
+  std::string name;
+  structure::WingStructure structure;
+  aero::AeroSettings aero;
+};
+
+}  // namespace aeromu::aeroelastic

@@ -1,0 +1,290 @@
+#include "core/io/model_file.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#define TOML_EXCEPTIONS 1
+#include <toml++/toml.h>
+
+namespace aeromu::io {
+namespace {
+
+using structure::Flap;
+using structure::PointMass;
+using structure::Sensor;
+using structure::Station;
+
+std::string Fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// Reads typed keys out of one TOML table, remembering which keys were used so
+// that anything left over is reported as unknown.
+class TableReader {
+ public:
+  TableReader(const toml::table& t, std::string path) : t_(t), path_(std::move(path)) {}
+
+  std::string Key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
+
+  Status Number(const std::string& k, double* out, bool required) {
+    used_.insert(k);
+    const toml::node* n = t_.get(k);
+    if (!n) return required ? InvalidArgument(Key(k) + ": missing required key") : Status::Ok();
+    if (auto v = n->value<double>(); v && (n->is_floating_point() || n->is_integer())) {
+      if (!std::isfinite(*v)) return InvalidArgument(Key(k) + " = " + Fmt(*v) + ": must be finite");
+      *out = *v;
+      return Status::Ok();
+    }
+    return InvalidArgument(Key(k) + ": must be a number");
+  }
+  Status OptionalNumber(const std::string& k, std::optional<double>* out) {
+    if (!t_.contains(k)) { used_.insert(k); return Status::Ok(); }
+    double v = 0.0;
+    AEROMU_RETURN_IF_ERROR(Number(k, &v, true));
+    *out = v;
+    return Status::Ok();
+  }
+  Status Integer(const std::string& k, int* out, bool required) {
+    used_.insert(k);
+    const toml::node* n = t_.get(k);
+    if (!n) return required ? InvalidArgument(Key(k) + ": missing required key") : Status::Ok();
+    if (!n->is_integer()) return InvalidArgument(Key(k) + ": must be an integer");
+    const int64_t v = *n->value<int64_t>();
+    if (v < -1000000000 || v > 1000000000)
+      return InvalidArgument(Key(k) + " = " + std::to_string(v) + ": out of range");
+    *out = static_cast<int>(v);
+    return Status::Ok();
+  }
+  Status String(const std::string& k, std::string* out, bool required) {
+    used_.insert(k);
+    const toml::node* n = t_.get(k);
+    if (!n) return required ? InvalidArgument(Key(k) + ": missing required key") : Status::Ok();
+    if (!n->is_string()) return InvalidArgument(Key(k) + ": must be a string");
+    *out = *n->value<std::string>();
+    return Status::Ok();
+  }
+  // Marks a sub-table / array key as known; its content is read elsewhere.
+  void Known(const std::string& k) { used_.insert(k); }
+
+  Status NoUnknownKeys() const {
+    for (const auto& [key, node] : t_) {
+      const std::string k(key.str());
+      if (!used_.count(k)) return InvalidArgument(Key(k) + ": unknown key");
+    }
+    return Status::Ok();
+  }
+
+ private:
+  const toml::table& t_;
+  std::string path_;
+  std::set<std::string> used_;
+};
+
+Status ReadStation(const toml::table& t, const std::string& path, Station* s) {
+  TableReader r(t, path);
+  AEROMU_RETURN_IF_ERROR(r.Number("y", &s->y, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("chord", &s->chord, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("elastic_axis", &s->elastic_axis, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("mass_axis", &s->mass_axis, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("mass", &s->mass, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("inertia", &s->inertia, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("EI", &s->EI, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("GJ", &s->GJ, true));
+  return r.NoUnknownKeys();
+}
+
+Status ReadPointMass(const toml::table& t, const std::string& path, PointMass* p) {
+  TableReader r(t, path);
+  AEROMU_RETURN_IF_ERROR(r.Number("y", &p->y, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("x", &p->x, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("mass", &p->mass, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("inertia", &p->inertia, false));
+  return r.NoUnknownKeys();
+}
+
+Status ReadSensor(const toml::table& t, const std::string& path, Sensor* s) {
+  TableReader r(t, path);
+  AEROMU_RETURN_IF_ERROR(r.String("name", &s->name, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("y", &s->y, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("x", &s->x, true));
+  return r.NoUnknownKeys();
+}
+
+Status ReadFlap(const toml::table& t, Flap* f) {
+  TableReader r(t, "flap");
+  AEROMU_RETURN_IF_ERROR(r.Number("y_start", &f->y_start, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("y_end", &f->y_end, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("hinge", &f->hinge, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("mass", &f->mass, false));
+  AEROMU_RETURN_IF_ERROR(r.OptionalNumber("mass_axis", &f->mass_axis));
+  AEROMU_RETURN_IF_ERROR(r.OptionalNumber("inertia", &f->inertia));
+  return r.NoUnknownKeys();
+}
+
+// Reads an array of tables `key` of `parent`, each with `read`.
+template <typename T, typename Fn>
+Status ReadArray(const toml::table& parent, const std::string& parent_path, const std::string& key,
+                 std::vector<T>* out, Fn read) {
+  const toml::node* n = parent.get(key);
+  if (!n) return Status::Ok();
+  const std::string path = parent_path.empty() ? key : parent_path + "." + key;
+  const toml::array* arr = n->as_array();
+  if (!arr) return InvalidArgument(path + ": must be an array of tables ([[" + path + "]])");
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    const std::string item = path + "[" + std::to_string(i) + "]";
+    const toml::table* t = (*arr)[i].as_table();
+    if (!t) return InvalidArgument(item + ": must be a table");
+    T value;
+    AEROMU_RETURN_IF_ERROR(read(*t, item, &value));
+    out->push_back(std::move(value));
+  }
+  return Status::Ok();
+}
+
+const toml::table* SubTable(const toml::table& t, const std::string& key, Status* error) {
+  const toml::node* n = t.get(key);
+  if (!n) return nullptr;
+  if (!n->is_table()) *error = InvalidArgument(key + ": must be a table ([" + key + "])");
+  return n->as_table();
+}
+
+}  // namespace
+
+StatusOr<aeroelastic::WingModel> ParseModel(const std::string& toml_text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << source << ":" << e.source().begin.line << ":" << e.source().begin.column
+       << ": TOML syntax error: " << e.description();
+    return InvalidArgument(os.str());
+  }
+
+  aeroelastic::WingModel model;
+  TableReader top(root, "");
+  AEROMU_RETURN_IF_ERROR(top.String("name", &model.name, false));
+  top.Known("structure");
+  top.Known("flap");
+  top.Known("sensors");
+  top.Known("aero");
+  AEROMU_RETURN_IF_ERROR(top.NoUnknownKeys());
+
+  Status error;
+  const toml::table* st = SubTable(root, "structure", &error);
+  AEROMU_RETURN_IF_ERROR(error);
+  if (!st) return InvalidArgument("structure: missing required table [structure]");
+  structure::WingStructure& w = model.structure;
+  {
+    TableReader r(*st, "structure");
+    AEROMU_RETURN_IF_ERROR(r.Number("semispan", &w.semispan, true));
+    AEROMU_RETURN_IF_ERROR(r.Integer("elements", &w.elements, false));
+    AEROMU_RETURN_IF_ERROR(r.Integer("modes", &w.modes, false));
+    AEROMU_RETURN_IF_ERROR(r.Number("modal_damping", &w.modal_damping, false));
+    r.Known("stations");
+    r.Known("point_masses");
+    AEROMU_RETURN_IF_ERROR(r.NoUnknownKeys());
+  }
+  AEROMU_RETURN_IF_ERROR(ReadArray(*st, "structure", "stations", &w.stations, ReadStation));
+  if (w.stations.size() < 2)
+    return InvalidArgument("structure.stations: " + std::to_string(w.stations.size()) +
+                           " given, at least 2 [[structure.stations]] are required");
+  AEROMU_RETURN_IF_ERROR(ReadArray(*st, "structure", "point_masses", &w.point_masses, ReadPointMass));
+
+  if (const toml::table* ft = SubTable(root, "flap", &error)) {
+    Flap flap;
+    AEROMU_RETURN_IF_ERROR(ReadFlap(*ft, &flap));
+    w.flap = flap;
+  }
+  AEROMU_RETURN_IF_ERROR(error);
+  AEROMU_RETURN_IF_ERROR(ReadArray(root, "", "sensors", &w.sensors, ReadSensor));
+
+  if (const toml::table* at = SubTable(root, "aero", &error)) {
+    TableReader r(*at, "aero");
+    std::string theory = aero::TheoryName(model.aero.theory);
+    AEROMU_RETURN_IF_ERROR(r.String("theory", &theory, false));
+    AEROMU_ASSIGN_OR_RETURN(model.aero.theory, aero::ParseTheory(theory));
+    AEROMU_RETURN_IF_ERROR(r.Number("density", &model.aero.density, false));
+    AEROMU_RETURN_IF_ERROR(r.OptionalNumber("reference_semichord", &model.aero.reference_semichord));
+    AEROMU_RETURN_IF_ERROR(r.Integer("terms", &model.aero.terms, false));
+    AEROMU_RETURN_IF_ERROR(r.Number("k_max", &model.aero.k_max, false));
+    AEROMU_RETURN_IF_ERROR(r.Integer("k_points", &model.aero.k_points, false));
+    std::string kernel = "oscillating";
+    AEROMU_RETURN_IF_ERROR(r.String("wake_kernel", &kernel, false));
+    if (kernel == "oscillating") {
+      model.aero.kernel = aero::WakeKernel::kOscillatingTrailing;
+    } else if (kernel == "pseudo-steady") {
+      model.aero.kernel = aero::WakeKernel::kPseudoSteady;
+    } else {
+      return InvalidArgument("aero.wake_kernel = \"" + kernel +
+                             "\": must be \"oscillating\" or \"pseudo-steady\"");
+    }
+    r.Known("induced_apparent_mass");
+    if (const toml::node* n = at->get("induced_apparent_mass")) {
+      if (!n->is_boolean()) return InvalidArgument("aero.induced_apparent_mass: must be true or false");
+      model.aero.induced_apparent_mass = *n->value<bool>();
+    }
+    AEROMU_RETURN_IF_ERROR(r.NoUnknownKeys());
+  }
+  AEROMU_RETURN_IF_ERROR(error);
+
+  AEROMU_RETURN_IF_ERROR(model.structure.Validate());
+  AEROMU_RETURN_IF_ERROR(model.aero.Validate());
+  return model;
+}
+
+StatusOr<std::string> ReadTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return InvalidArgument(path + ": cannot open file");
+  std::ostringstream os;
+  os << in.rdbuf();
+  if (in.bad()) return InvalidArgument(path + ": read error");
+  return os.str();
+}
+
+StatusOr<aeroelastic::WingModel> ReadModelFile(const std::string& path) {
+  AEROMU_ASSIGN_OR_RETURN(const std::string text, ReadTextFile(path));
+  return ParseModel(text, path);
+}
+
+std::string ModelContentHash(const aeroelastic::WingModel& m) {
+  // Canonical text of every value (17 significant digits), then FNV-1a 64.
+  std::ostringstream os;
+  const auto& w = m.structure;
+  os << "s" << Fmt(w.semispan) << "|" << w.elements << "|" << w.modes << "|" << Fmt(w.modal_damping);
+  for (const auto& s : w.stations)
+    os << "|st" << Fmt(s.y) << "," << Fmt(s.chord) << "," << Fmt(s.elastic_axis) << ","
+       << Fmt(s.mass_axis) << "," << Fmt(s.mass) << "," << Fmt(s.inertia) << "," << Fmt(s.EI)
+       << "," << Fmt(s.GJ);
+  for (const auto& p : w.point_masses)
+    os << "|pm" << Fmt(p.y) << "," << Fmt(p.x) << "," << Fmt(p.mass) << "," << Fmt(p.inertia);
+  if (w.flap) {
+    const auto& f = *w.flap;
+    os << "|fl" << Fmt(f.y_start) << "," << Fmt(f.y_end) << "," << Fmt(f.hinge) << ","
+       << Fmt(f.mass) << "," << (f.mass_axis ? Fmt(*f.mass_axis) : "-") << ","
+       << (f.inertia ? Fmt(*f.inertia) : "-");
+  }
+  for (const auto& s : w.sensors) os << "|se" << s.name << "," << Fmt(s.y) << "," << Fmt(s.x);
+  const auto& a = m.aero;
+  os << "|ae" << aero::TheoryName(a.theory) << "," << Fmt(a.density) << ","
+     << (a.reference_semichord ? Fmt(*a.reference_semichord) : "-") << "," << a.terms << ","
+     << Fmt(a.k_max) << "," << a.k_points << "," << static_cast<int>(a.kernel) << ","
+     << a.induced_apparent_mass;
+  const std::string s = os.str();
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+}  // namespace aeromu::io

@@ -1,0 +1,26 @@
+// Reading wing model files (TOML, shared/contracts/model-format.md). Unknown keys,
+// wrong types and out-of-range values are errors whose message names the key.
+#pragma once
+
+#include <string>
+
+#include "core/aeroelastic/wing_model.h"
+#include "core/common/status.h"
+
+namespace aeromu::io {
+
+/// Parses a model document (TOML text). `source` names it in error messages.
+StatusOr<aeroelastic::WingModel> ParseModel(const std::string& toml_text,
+                                            const std::string& source = "model");
+
+/// Reads and parses a model file.
+StatusOr<aeroelastic::WingModel> ReadModelFile(const std::string& path);
+
+/// Reads a whole file into a string (kInvalidArgument naming the path on failure).
+StatusOr<std::string> ReadTextFile(const std::string& path);
+
+/// Hash of the model *content* (every parsed value, not the text layout), as
+/// 16 hex digits: the key of the aerodynamic-table cache and of DDS requests.
+std::string ModelContentHash(const aeroelastic::WingModel& model);
+
+}  // namespace aeromu::io
