@@ -37,7 +37,7 @@ endif()
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymGEigsShiftSolver.h REQUIRED)
 add_library(Spectra::Spectra INTERFACE IMPORTED)
 target_include_directories(Spectra::Spectra INTERFACE ${SPECTRA_INCLUDE_DIR})
-find_package(CycloneDDS QUIET)
+find_package(CycloneDDS REQUIRED)
 
 if(AEROMU_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,338 @@
+#include "idl/wire/values.h"
+
+#include <array>
+#include <cstring>
+#include <string>
+#include <type_traits>
+
+namespace aeromu::wire {
+
+// The IDL enums mirror the C++ enums one to one.
+#define AEROMU_SAME(c_value, cpp_value) static_assert(static_cast<int>(c_value) == static_cast<int>(cpp_value))
+AEROMU_SAME(aeromu_STATUS_OK, StatusCode::kOk);
+AEROMU_SAME(aeromu_STATUS_INVALID_ARGUMENT, StatusCode::kInvalidArgument);
+AEROMU_SAME(aeromu_STATUS_FAILED_PRECONDITION, StatusCode::kFailedPrecondition);
+AEROMU_SAME(aeromu_STATUS_NUMERICAL_ISSUE, StatusCode::kNumericalIssue);
+AEROMU_SAME(aeromu_STATUS_NOT_CONVERGED, StatusCode::kNotConverged);
+AEROMU_SAME(aeromu_STATUS_OUT_OF_RANGE, StatusCode::kOutOfRange);
+AEROMU_SAME(aeromu_STATUS_CANCELLED, StatusCode::kCancelled);
+AEROMU_SAME(aeromu_STATUS_DEADLINE_EXCEEDED, StatusCode::kDeadlineExceeded);
+AEROMU_SAME(aeromu_STATUS_UNAVAILABLE, StatusCode::kUnavailable);
+AEROMU_SAME(aeromu_STATUS_INTERNAL, StatusCode::kInternal);
+AEROMU_SAME(aeromu_JOB_MODES, JobKind::kModes);
+AEROMU_SAME(aeromu_JOB_FRF, JobKind::kFrf);
+AEROMU_SAME(aeromu_JOB_FLUTTER, JobKind::kFlutter);
+AEROMU_SAME(aeromu_JOB_MUVAL, JobKind::kMuval);
+AEROMU_SAME(aeromu_JOB_MURS, JobKind::kMurs);
+AEROMU_SAME(aeromu_JOB_ROBUST, JobKind::kRobust);
+AEROMU_SAME(aeromu_JOB_MU, JobKind::kMu);
+AEROMU_SAME(aeromu_THEORY_MODEL_DEFAULT, Theory::kModelDefault);
+AEROMU_SAME(aeromu_THEORY_STRIP, Theory::kStrip);
+AEROMU_SAME(aeromu_THEORY_LIFTING_LINE, Theory::kLiftingLine);
+AEROMU_SAME(aeromu_STRUCTURE_DEFAULT, UncertaintyStructure::kDefault);
+AEROMU_SAME(aeromu_STRUCTURE_REPEATED_COMPLEX, UncertaintyStructure::kRepeatedComplex);
+AEROMU_SAME(aeromu_STRUCTURE_REPEATED_REAL, UncertaintyStructure::kRepeatedReal);
+AEROMU_SAME(aeromu_STRUCTURE_FULL_COMPLEX, UncertaintyStructure::kFullComplex);
+AEROMU_SAME(aeromu_SERVER_STARTING, ServerState::kStarting);
+AEROMU_SAME(aeromu_SERVER_READY, ServerState::kReady);
+AEROMU_SAME(aeromu_SERVER_BUSY, ServerState::kBusy);
+AEROMU_SAME(aeromu_SERVER_DRAINING, ServerState::kDraining);
+AEROMU_SAME(aeromu_SERVER_STOPPING, ServerState::kStopping);
+#undef AEROMU_SAME
+
+const char* JobKindName(JobKind kind) {
+  switch (kind) {
+    case JobKind::kModes: return "modes";
+    case JobKind::kFrf: return "frf";
+    case JobKind::kFlutter: return "flutter";
+    case JobKind::kMuval: return "muval";
+    case JobKind::kMurs: return "murs";
+    case JobKind::kRobust: return "robust";
+    case JobKind::kMu: return "mu";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using NameStorage = std::array<char, sizeof(aeromu_Name)>;
+static_assert(sizeof(NameStorage) == sizeof(aeromu_Name) && alignof(NameStorage) == 1);
+
+Status TooLong(std::string_view field, size_t size, size_t limit, const char* unit) {
+  return InvalidArgument(std::string(field) + ": " + std::to_string(size) + " " + unit +
+                         " exceeds the limit of " + std::to_string(limit));
+}
+
+Status CheckCount(std::string_view field, size_t size, size_t limit, const char* unit = "elements") {
+  return size > limit ? TooLong(field, size, limit, unit) : Status::Ok();
+}
+
+// std::string → bounded C string char[N] (at most N-1 bytes plus the NUL).
+template <size_t N>
+Status PutString(std::string_view field, const std::string& s, char (&dst)[N]) {
+  AEROMU_RETURN_IF_ERROR(CheckCount(field, s.size(), N - 1, "bytes"));
+  if (s.find('\0') != std::string::npos) {
+    return InvalidArgument(std::string(field) + ": contains a NUL byte at offset " +
+                           std::to_string(s.find('\0')));
+  }
+  std::memcpy(dst, s.data(), s.size());
+  dst[s.size()] = '\0';
+  return Status::Ok();
+}
+
+template <size_t N>
+std::string GetString(const char (&src)[N]) {
+  return std::string(src, strnlen(src, N - 1));
+}
+
+// Sequences that borrow the value's contiguous storage (read-only in dds_write).
+template <typename Seq, typename E>
+void Borrow(Seq& seq, const std::vector<E>& v) {
+  seq._maximum = seq._length = static_cast<uint32_t>(v.size());
+  seq._buffer = v.empty() ? nullptr : const_cast<E*>(v.data());
+  seq._release = false;
+}
+void Borrow(dds_sequence_char& seq, const std::string& s) {
+  seq._maximum = seq._length = static_cast<uint32_t>(s.size());
+  seq._buffer = s.empty() ? nullptr : const_cast<char*>(s.data());
+  seq._release = false;
+}
+
+template <typename E>
+std::vector<E> CopySeq(const E* buffer, uint32_t length) {
+  if (length == 0 || buffer == nullptr) return {};
+  return std::vector<E>(buffer, buffer + length);
+}
+
+template <typename Sample>
+Status PutNames(std::string_view field, const std::vector<std::string>& names, size_t limit,
+                dds_sequence_aeromu_Name& seq, Sample* out) {
+  AEROMU_RETURN_IF_ERROR(CheckCount(field, names.size(), limit));
+  std::vector<NameStorage> storage(names.size());
+  for (size_t i = 0; i < names.size(); ++i) {
+    aeromu_Name& dst = *reinterpret_cast<aeromu_Name*>(storage[i].data());
+    AEROMU_RETURN_IF_ERROR(PutString(std::string(field) + "[" + std::to_string(i) + "]", names[i], dst));
+  }
+  seq._maximum = seq._length = static_cast<uint32_t>(names.size());
+  seq._buffer = names.empty() ? nullptr : reinterpret_cast<aeromu_Name*>(out->Keep(std::move(storage)));
+  seq._release = false;
+  return Status::Ok();
+}
+
+StatusOr<std::vector<std::string>> GetNames(std::string_view field, const dds_sequence_aeromu_Name& seq,
+                                            size_t limit) {
+  AEROMU_RETURN_IF_ERROR(CheckCount(field, seq._length, limit));
+  std::vector<std::string> names;
+  names.reserve(seq._length);
+  for (uint32_t i = 0; i < seq._length && seq._buffer != nullptr; ++i) names.push_back(GetString(seq._buffer[i]));
+  return names;
+}
+
+template <typename E, typename C>
+StatusOr<E> GetEnum(std::string_view field, C c_value, C c_max) {
+  const auto v = static_cast<int64_t>(c_value);
+  if (v < 0 || v > static_cast<int64_t>(c_max)) {
+    return InvalidArgument(std::string(field) + ": unknown value " + std::to_string(v));
+  }
+  return static_cast<E>(v);
+}
+
+Status PutHeader(std::string_view type, const RequestHeaderValue& v, aeromu_RequestHeader& c) {
+  const std::string prefix = std::string(type) + ".header.";
+  AEROMU_RETURN_IF_ERROR(PutString(prefix + "client_id", v.client_id, c.client_id));
+  AEROMU_RETURN_IF_ERROR(PutString(prefix + "target_server", v.target_server, c.target_server));
+  c.job_id = v.job_id;
+  return Status::Ok();
+}
+
+RequestHeaderValue GetHeader(const aeromu_RequestHeader& c) {
+  return RequestHeaderValue{GetString(c.client_id), c.job_id, GetString(c.target_server)};
+}
+
+void PutChunk(const ChunkInfoValue& v, aeromu_ChunkInfo& c) {
+  c.sweep_id = v.sweep_id;
+  c.index = v.index;
+  c.count = v.count;
+}
+ChunkInfoValue GetChunk(const aeromu_ChunkInfo& c) { return ChunkInfoValue{c.sweep_id, c.index, c.count}; }
+
+}  // namespace
+
+// ---- JobRequest -----------------------------------------------------------------
+
+Status ToC(const JobRequestValue& v, CSample<aeromu_JobRequest>* out) {
+  aeromu_JobRequest& c = out->c();
+  AEROMU_RETURN_IF_ERROR(PutHeader("JobRequest", v.header, c.header));
+  c.kind = static_cast<aeromu_JobKind>(v.kind);
+  AEROMU_RETURN_IF_ERROR(
+      CheckCount("JobRequest.model_document", v.model_document.size(), kMaxModelBytes, "bytes"));
+  Borrow(c.model_document, v.model_document);
+  AEROMU_RETURN_IF_ERROR(PutString("JobRequest.model_hash", v.model_hash, c.model_hash));
+  AEROMU_RETURN_IF_ERROR(CheckCount("JobRequest.speeds_m_s", v.speeds_m_s.size(), kMaxSweepPoints));
+  Borrow(c.speeds_m_s, v.speeds_m_s);
+  AEROMU_RETURN_IF_ERROR(CheckCount("JobRequest.frequencies_hz", v.frequencies_hz.size(), kMaxSweepPoints));
+  Borrow(c.frequencies_hz, v.frequencies_hz);
+  AEROMU_RETURN_IF_ERROR(PutNames("JobRequest.sensors", v.sensors, kMaxSensors, c.sensors, out));
+  c.theory = static_cast<aeromu_Theory>(v.theory);
+  AEROMU_RETURN_IF_ERROR(PutNames("JobRequest.uncertainty.coefficients", v.uncertainty.coefficients,
+                                  kMaxCoefficients, c.uncertainty.coefficients, out));
+  c.uncertainty.structure = static_cast<aeromu_UncertaintyStructure>(v.uncertainty.structure);
+  c.uncertainty.alpha = v.uncertainty.alpha;
+  AEROMU_RETURN_IF_ERROR(CheckCount("JobRequest.measured", v.measured.size(), kMaxMeasuredRows, "rows"));
+  std::vector<aeromu_MeasuredPoint> rows(v.measured.size());
+  for (size_t i = 0; i < v.measured.size(); ++i) {
+    const MeasuredPointValue& m = v.measured[i];
+    rows[i].speed_m_s = m.speed_m_s;
+    rows[i].frequency_hz = m.frequency_hz;
+    rows[i].re = m.re;
+    rows[i].im = m.im;
+    AEROMU_RETURN_IF_ERROR(
+        PutString("JobRequest.measured[" + std::to_string(i) + "].sensor", m.sensor, rows[i].sensor));
+  }
+  c.measured._maximum = c.measured._length = static_cast<uint32_t>(rows.size());
+  c.measured._buffer = rows.empty() ? nullptr : out->Keep(std::move(rows));
+  c.measured._release = false;
+  PutChunk(v.chunk, c.chunk);
+  return Status::Ok();
+}
+
+StatusOr<JobRequestValue> FromC(const aeromu_JobRequest& c) {
+  JobRequestValue v;
+  v.header = GetHeader(c.header);
+  AEROMU_ASSIGN_OR_RETURN(v.kind, (GetEnum<JobKind>("JobRequest.kind", c.kind, aeromu_JOB_MU)));
+  AEROMU_RETURN_IF_ERROR(
+      CheckCount("JobRequest.model_document", c.model_document._length, kMaxModelBytes, "bytes"));
+  if (c.model_document._length > 0 && c.model_document._buffer != nullptr) {
+    v.model_document.assign(c.model_document._buffer, c.model_document._length);
+  }
+  v.model_hash = GetString(c.model_hash);
+  AEROMU_RETURN_IF_ERROR(CheckCount("JobRequest.speeds_m_s", c.speeds_m_s._length, kMaxSweepPoints));
+  v.speeds_m_s = CopySeq(c.speeds_m_s._buffer, c.speeds_m_s._length);
+  AEROMU_RETURN_IF_ERROR(CheckCount("JobRequest.frequencies_hz", c.frequencies_hz._length, kMaxSweepPoints));
+  v.frequencies_hz = CopySeq(c.frequencies_hz._buffer, c.frequencies_hz._length);
+  AEROMU_ASSIGN_OR_RETURN(v.sensors, GetNames("JobRequest.sensors", c.sensors, kMaxSensors));
+  AEROMU_ASSIGN_OR_RETURN(v.theory, (GetEnum<Theory>("JobRequest.theory", c.theory, aeromu_THEORY_LIFTING_LINE)));
+  AEROMU_ASSIGN_OR_RETURN(v.uncertainty.coefficients,
+                          GetNames("JobRequest.uncertainty.coefficients", c.uncertainty.coefficients,
+                                   kMaxCoefficients));
+  AEROMU_ASSIGN_OR_RETURN(v.uncertainty.structure,
+                          (GetEnum<UncertaintyStructure>("JobRequest.uncertainty.structure",
+                                                         c.uncertainty.structure, aeromu_STRUCTURE_FULL_COMPLEX)));
+  v.uncertainty.alpha = c.uncertainty.alpha;
+  AEROMU_RETURN_IF_ERROR(CheckCount("JobRequest.measured", c.measured._length, kMaxMeasuredRows, "rows"));
+  v.measured.reserve(c.measured._length);
+  for (uint32_t i = 0; i < c.measured._length && c.measured._buffer != nullptr; ++i) {
+    const aeromu_MeasuredPoint& m = c.measured._buffer[i];
+    v.measured.push_back(MeasuredPointValue{m.speed_m_s, m.frequency_hz, GetString(m.sensor), m.re, m.im});
+  }
+  v.chunk = GetChunk(c.chunk);
+  return v;
+}
+
+// ---- JobProgress ----------------------------------------------------------------
+
+Status ToC(const JobProgressValue& v, CSample<aeromu_JobProgress>* out) {
+  aeromu_JobProgress& c = out->c();
+  AEROMU_RETURN_IF_ERROR(PutHeader("JobProgress", v.header, c.header));
+  AEROMU_RETURN_IF_ERROR(PutString("JobProgress.server_id", v.server_id, c.server_id));
+  c.done = v.done;
+  c.total = v.total;
+  AEROMU_RETURN_IF_ERROR(PutString("JobProgress.message", v.message, c.message));
+  return Status::Ok();
+}
+
+StatusOr<JobProgressValue> FromC(const aeromu_JobProgress& c) {
+  JobProgressValue v;
+  v.header = GetHeader(c.header);
+  v.server_id = GetString(c.server_id);
+  v.done = c.done;
+  v.total = c.total;
+  v.message = GetString(c.message);
+  return v;
+}
+
+// ---- JobResult ------------------------------------------------------------------
+
+Status ToC(const JobResultValue& v, CSample<aeromu_JobResult>* out) {
+  aeromu_JobResult& c = out->c();
+  AEROMU_RETURN_IF_ERROR(PutHeader("JobResult", v.header, c.header));
+  AEROMU_RETURN_IF_ERROR(PutString("JobResult.server_id", v.server_id, c.server_id));
+  PutChunk(v.chunk, c.chunk);
+  c.status = static_cast<aeromu_StatusCode>(v.status);
+  AEROMU_RETURN_IF_ERROR(PutString("JobResult.message", v.message, c.message));
+  AEROMU_RETURN_IF_ERROR(CheckCount("JobResult.result_json", v.result_json.size(), kMaxResultJsonBytes, "bytes"));
+  Borrow(c.result_json, v.result_json);
+  AEROMU_RETURN_IF_ERROR(CheckCount("JobResult.arrays", v.arrays.size(), kMaxResultArrays, "arrays"));
+  std::vector<aeromu_NamedArray> arrays(v.arrays.size());
+  for (size_t i = 0; i < v.arrays.size(); ++i) {
+    const NamedArrayValue& a = v.arrays[i];
+    const std::string field = "JobResult.arrays[" + std::to_string(i) + "]";
+    AEROMU_RETURN_IF_ERROR(PutString(field + ".name", a.name, arrays[i].name));
+    AEROMU_RETURN_IF_ERROR(CheckCount(field + ".data", a.data.size(), kMaxArrayDoubles));
+    if (static_cast<uint64_t>(a.rows) * a.cols != a.data.size()) {
+      return InvalidArgument(field + ".data: " + std::to_string(a.data.size()) + " values but rows x cols = " +
+                             std::to_string(a.rows) + " x " + std::to_string(a.cols));
+    }
+    arrays[i].rows = a.rows;
+    arrays[i].cols = a.cols;
+    Borrow(arrays[i].data, a.data);
+  }
+  c.arrays._maximum = c.arrays._length = static_cast<uint32_t>(arrays.size());
+  c.arrays._buffer = arrays.empty() ? nullptr : out->Keep(std::move(arrays));
+  c.arrays._release = false;
+  return Status::Ok();
+}
+
+StatusOr<JobResultValue> FromC(const aeromu_JobResult& c) {
+  JobResultValue v;
+  v.header = GetHeader(c.header);
+  v.server_id = GetString(c.server_id);
+  v.chunk = GetChunk(c.chunk);
+  AEROMU_ASSIGN_OR_RETURN(v.status, (GetEnum<StatusCode>("JobResult.status", c.status, aeromu_STATUS_INTERNAL)));
+  v.message = GetString(c.message);
+  AEROMU_RETURN_IF_ERROR(CheckCount("JobResult.result_json", c.result_json._length, kMaxResultJsonBytes, "bytes"));
+  if (c.result_json._length > 0 && c.result_json._buffer != nullptr) {
+    v.result_json.assign(c.result_json._buffer, c.result_json._length);
+  }
+  AEROMU_RETURN_IF_ERROR(CheckCount("JobResult.arrays", c.arrays._length, kMaxResultArrays, "arrays"));
+  v.arrays.reserve(c.arrays._length);
+  for (uint32_t i = 0; i < c.arrays._length && c.arrays._buffer != nullptr; ++i) {
+    const aeromu_NamedArray& a = c.arrays._buffer[i];
+    AEROMU_RETURN_IF_ERROR(CheckCount("JobResult.arrays[" + std::to_string(i) + "].data", a.data._length,
+                                      kMaxArrayDoubles));
+    v.arrays.push_back(NamedArrayValue{GetString(a.name), a.rows, a.cols, CopySeq(a.data._buffer, a.data._length)});
+  }
+  return v;
+}
+
+// ---- ServerStatus ---------------------------------------------------------------
+
+Status ToC(const ServerStatusValue& v, CSample<aeromu_ServerStatus>* out) {
+  aeromu_ServerStatus& c = out->c();
+  AEROMU_RETURN_IF_ERROR(PutString("ServerStatus.server_id", v.server_id, c.server_id));
+  AEROMU_RETURN_IF_ERROR(PutString("ServerStatus.version", v.version, c.version));
+  c.state = static_cast<aeromu_ServerState>(v.state);
+  c.threads = v.threads;
+  c.queue_length = v.queue_length;
+  c.queue_capacity = v.queue_capacity;
+  c.cached_models = v.cached_models;
+  c.uptime_s = v.uptime_s;
+  c.jobs_completed = v.jobs_completed;
+  return Status::Ok();
+}
+
+StatusOr<ServerStatusValue> FromC(const aeromu_ServerStatus& c) {
+  ServerStatusValue v;
+  v.server_id = GetString(c.server_id);
+  v.version = GetString(c.version);
+  AEROMU_ASSIGN_OR_RETURN(v.state, (GetEnum<ServerState>("ServerStatus.state", c.state, aeromu_SERVER_STOPPING)));
+  v.threads = c.threads;
+  v.queue_length = c.queue_length;
+  v.queue_capacity = c.queue_capacity;
+  v.cached_models = c.cached_models;
+  v.uptime_s = c.uptime_s;
+  v.jobs_completed = c.jobs_completed;
+  return v;
+}
+
+}  // namespace aeromu::wire
