@@ -1,1 +1,4 @@
-# server: see issue 4
+# Job execution shared by the server's workers and the CLI's embedded server.
+aeromu_library(NAME jobs SOURCES jobs/run_job.cc
+  PUBLIC_DEPS aeromu::aeroelastic aeromu::aero aeromu::common
+  PRIVATE_DEPS aeromu::io nlohmann_json::nlohmann_json)

@@ -1,0 +1,58 @@
+#include "core/aeroelastic/wing_system.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/aero/strip_theory.h"
+#include "core/structure/modal_analysis.h"
+
+namespace aeromu::aeroelastic {
+
+double RequiredKMax(const structure::ModalModel& modal, double b_ref, double min_speed_m_s,
+                    double max_omega) {
+  const double top = modal.omega.size() ? modal.omega.maxCoeff() : 0.0;
+  const double omega = std::max(1.5 * top, max_omega);
+  return min_speed_m_s > 0.0 ? omega * b_ref / min_speed_m_s : 0.0;
+}
+
+StatusOr<structure::ModalModel> BuildModalModel(const WingModel& model) {
+  return structure::ComputeModalModel(model.structure);
+}
+
+StatusOr<WingSystem> BuildWingSystem(const WingModel& model, const std::string& cache_key,
+                                     aero::AeroTableCache* cache, const WingSystemOptions& options) {
+  WingSystem ws;
+  AEROMU_ASSIGN_OR_RETURN(ws.modal, BuildModalModel(model));
+  aero::AeroSettings settings = model.aero;
+  if (options.theory) settings.theory = *options.theory;
+  // Tables are cached on a coarse k_max ladder so that nearby jobs share one.
+  const double b_ref = settings.reference_semichord.value_or(aero::MeanSemichord(model.structure));
+  const double k_need = std::max(
+      settings.k_max, RequiredKMax(ws.modal, b_ref, options.min_speed_m_s, options.max_omega));
+  double k_table = settings.k_max;
+  while (k_table < k_need) k_table *= 2.0;
+  std::ostringstream key;
+  key << cache_key << "|" << aero::TheoryName(settings.theory) << "|kmax=" << k_table;
+  auto build = [&]() { return aero::AeroTable::Build(model.structure, ws.modal, settings, k_table); };
+  if (cache) {
+    AEROMU_ASSIGN_OR_RETURN(ws.table, cache->GetOrBuild(key.str(), build));
+  } else {
+    AEROMU_ASSIGN_OR_RETURN(aero::AeroTable t, build());
+    ws.table = std::make_shared<const aero::AeroTable>(std::move(t));
+  }
+  AeroelasticSystem& s = ws.system;
+  s.Omega = ws.modal.omega;
+  s.zeta = ws.modal.zeta;
+  s.f = ws.modal.f;
+  s.C = ws.modal.C;
+  s.sensor_names = ws.modal.sensor_names;
+  s.density = settings.density;
+  s.b_ref = ws.table->b_ref();
+  s.k_max = ws.table->k_max();
+  std::shared_ptr<const aero::AeroTable> table = ws.table;
+  s.aero = [table](double k) { return table->Evaluate(k); };
+  return ws;
+}
+
+}  // namespace aeromu::aeroelastic

@@ -1,0 +1,51 @@
+// A compute job as value types: what a client asks (JobRequest) and what it gets
+// back (JobResult, a JSON document in the CLI contract's format). The same types
+// travel over DDS (idl/) and run in the CLI's embedded local server, so results
+// do not depend on where a job ran.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/status.h"
+
+namespace aeromu::jobs {
+
+enum class JobKind { kModes, kFrf, kFlutter, kMuval, kMurs, kRobust };
+const char* JobKindName(JobKind kind);
+StatusOr<JobKind> ParseJobKind(const std::string& name);
+
+/// One measured FRF point (shared/contracts/cli.md CSV file).
+struct MeasuredPoint {
+  double speed_m_s = 0.0;
+  double frequency_hz = 0.0;
+  std::string sensor;
+  double re = 0.0;  ///< [m/rad]
+  double im = 0.0;  ///< [m/rad]
+};
+
+struct JobRequest {
+  JobKind kind = JobKind::kModes;
+  std::string model_toml;                 ///< The model document itself.
+  std::string model_source = "model";     ///< Name used in error messages (file path).
+  std::optional<std::string> theory;      ///< "strip" | "lifting-line", overrides the model.
+  std::vector<double> speeds_m_s;         ///< flutter / robust / murs sweeps
+  std::vector<double> frequencies_hz;     ///< frf / murs
+  std::vector<std::string> sensors;       ///< empty = all
+  double alpha = 1.0;                     ///< Uncertainty norm alpha (muval, robust, murs).
+  std::vector<MeasuredPoint> measured;    ///< muval
+};
+
+struct JobResult {
+  Status status;
+  std::string json;  ///< Contract JSON on success.
+};
+
+/// Upper bounds that protect a server from hostile requests.
+inline constexpr std::size_t kMaxSpeeds = 100000;
+inline constexpr std::size_t kMaxFrequencies = 1000000;
+inline constexpr std::size_t kMaxModelBytes = 4u << 20;
+
+}  // namespace aeromu::jobs

@@ -1,0 +1,206 @@
+#include "server/jobs/run_job.h"
+
+#include <cmath>
+#include <exception>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+
+#include "core/aeroelastic/frequency_response.h"
+#include "core/aeroelastic/pk_method.h"
+#include "core/aeroelastic/wing_system.h"
+#include "core/io/model_file.h"
+
+namespace aeromu::jobs {
+namespace {
+
+using nlohmann::json;
+
+struct Prepared {
+  aeroelastic::WingModel model;
+  std::string hash;
+  std::optional<aero::Theory> theory;
+};
+
+StatusOr<Prepared> Prepare(const JobRequest& r) {
+  if (r.model_toml.size() > kMaxModelBytes)
+    return InvalidArgument("model: " + std::to_string(r.model_toml.size()) + " bytes exceeds the " +
+                           std::to_string(kMaxModelBytes) + "-byte limit");
+  Prepared p;
+  AEROMU_ASSIGN_OR_RETURN(p.model, io::ParseModel(r.model_toml, r.model_source));
+  p.hash = io::ModelContentHash(p.model);
+  if (r.theory) {
+    AEROMU_ASSIGN_OR_RETURN(const aero::Theory t, aero::ParseTheory(*r.theory));
+    p.theory = t;
+  }
+  return p;
+}
+
+Status CheckList(const std::vector<double>& v, const char* name, std::size_t max, bool positive) {
+  if (v.empty()) return InvalidArgument(std::string(name) + ": at least one value is required");
+  if (v.size() > max)
+    return InvalidArgument(std::string(name) + ": " + std::to_string(v.size()) +
+                           " points exceed the limit of " + std::to_string(max));
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]) || (positive ? v[i] <= 0.0 : v[i] < 0.0))
+      return InvalidArgument(std::string(name) + "[" + std::to_string(i) + "] = " +
+                             std::to_string(v[i]) + (positive ? ": must be > 0" : ": must be >= 0"));
+  return Status::Ok();
+}
+
+StatusOr<std::vector<int>> SensorRows(const structure::ModalModel& modal,
+                                      const std::vector<std::string>& names) {
+  std::vector<int> rows;
+  for (const std::string& n : names) {
+    int found = -1;
+    for (std::size_t s = 0; s < modal.sensor_names.size(); ++s)
+      if (modal.sensor_names[s] == n) found = static_cast<int>(s);
+    if (found < 0) return InvalidArgument("sensor \"" + n + "\": not defined in the model");
+    rows.push_back(found);
+  }
+  if (modal.sensor_names.empty()) return InvalidArgument("frf: the model defines no [[sensors]]");
+  return rows;
+}
+
+StatusOr<json> RunModes(const JobRequest& r) {
+  AEROMU_ASSIGN_OR_RETURN(const Prepared p, Prepare(r));
+  AEROMU_ASSIGN_OR_RETURN(const structure::ModalModel modal, aeroelastic::BuildModalModel(p.model));
+  json out;
+  out["model"] = p.model.name;
+  out["model_hash"] = p.hash;
+  json modes = json::array();
+  for (int j = 0; j < modal.num_modes(); ++j)
+    modes.push_back({{"index", j + 1},
+                     {"frequency_hz", modal.omega(j) / (2.0 * std::numbers::pi)},
+                     {"omega_rad_s", modal.omega(j)},
+                     {"flap_inertia_f", modal.f.size() ? modal.f(j) : 0.0}});
+  out["modes"] = modes;
+  return out;
+}
+
+StatusOr<json> RunFlutter(const JobRequest& r, aero::AeroTableCache* cache) {
+  AEROMU_ASSIGN_OR_RETURN(const Prepared p, Prepare(r));
+  AEROMU_RETURN_IF_ERROR(CheckList(r.speeds_m_s, "speeds", kMaxSpeeds, true));
+  aeroelastic::WingSystemOptions wo;
+  wo.theory = p.theory;
+  wo.min_speed_m_s = *std::min_element(r.speeds_m_s.begin(), r.speeds_m_s.end());
+  AEROMU_ASSIGN_OR_RETURN(const aeroelastic::WingSystem ws,
+                          aeroelastic::BuildWingSystem(p.model, p.hash, cache, wo));
+  AEROMU_ASSIGN_OR_RETURN(const aeroelastic::PkResult pk, aeroelastic::SolvePk(ws.system, r.speeds_m_s));
+  json out;
+  out["model"] = p.model.name;
+  out["model_hash"] = p.hash;
+  out["theory"] = aero::TheoryName(ws.table->theory());
+  json fl = json::array();
+  for (const auto& c : pk.crossings)
+    fl.push_back({{"speed_m_s", c.speed_m_s},
+                  {"frequency_hz", c.frequency_hz},
+                  {"branch", c.branch},
+                  {"kind", aeroelastic::CrossingKindName(c.kind)},
+                  {"divergence", c.divergence},
+                  {"k", c.k},
+                  {"refined", c.refined}});
+  out["flutter"] = fl;
+  json brs = json::array();
+  for (const auto& b : pk.branches) {
+    json pts = json::array();
+    for (const auto& pt : b.points)
+      pts.push_back({{"speed_m_s", pt.speed_m_s},
+                     {"re", pt.p.real()},
+                     {"im", pt.p.imag()},
+                     {"k", pt.k},
+                     {"converged", pt.converged},
+                     {"correlation", pt.correlation},
+                     {"reassigned", pt.reassigned},
+                     {"requested", pt.requested}});
+    brs.push_back({{"branch", b.branch}, {"points", pts}});
+  }
+  out["branches"] = brs;
+  out["summary"] = {{"eigen_solves", pk.summary.eigen_solves},
+                    {"step_refinements", pk.summary.step_refinements},
+                    {"unconverged_points", pk.summary.unconverged_points},
+                    {"reassignments", pk.summary.reassignments},
+                    {"low_correlation_points", pk.summary.low_correlation_points}};
+  return out;
+}
+
+StatusOr<json> RunFrf(const JobRequest& r, aero::AeroTableCache* cache) {
+  AEROMU_ASSIGN_OR_RETURN(const Prepared p, Prepare(r));
+  AEROMU_RETURN_IF_ERROR(CheckList(r.speeds_m_s, "speed", 1, true));
+  AEROMU_RETURN_IF_ERROR(CheckList(r.frequencies_hz, "freqs", kMaxFrequencies, false));
+  const double u = r.speeds_m_s.front();
+  aeroelastic::WingSystemOptions wo;
+  wo.theory = p.theory;
+  wo.min_speed_m_s = u;
+  wo.max_omega = 2.0 * std::numbers::pi *
+                 *std::max_element(r.frequencies_hz.begin(), r.frequencies_hz.end());
+  AEROMU_ASSIGN_OR_RETURN(const aeroelastic::WingSystem ws,
+                          aeroelastic::BuildWingSystem(p.model, p.hash, cache, wo));
+  AEROMU_ASSIGN_OR_RETURN(const std::vector<int> rows, SensorRows(ws.modal, r.sensors));
+  AEROMU_ASSIGN_OR_RETURN(const aeroelastic::FrfResult frf,
+                          aeroelastic::ComputeFrf(ws.system, u, r.frequencies_hz, rows));
+  json out;
+  out["model"] = p.model.name;
+  out["model_hash"] = p.hash;
+  out["theory"] = aero::TheoryName(ws.table->theory());
+  out["speed_m_s"] = u;
+  json sensors = json::array();
+  for (std::size_t s = 0; s < frf.sensor_names.size(); ++s) {
+    json pts = json::array();
+    for (std::size_t i = 0; i < frf.frequency_hz.size(); ++i) {
+      const auto g = frf.g(static_cast<Eigen::Index>(s), static_cast<Eigen::Index>(i));
+      pts.push_back({{"frequency_hz", frf.frequency_hz[i]}, {"re", g.real()}, {"im", g.imag()}});
+    }
+    sensors.push_back({{"name", frf.sensor_names[s]}, {"points", pts}});
+  }
+  out["sensors"] = sensors;
+  return out;
+}
+
+}  // namespace
+
+const char* JobKindName(JobKind kind) {
+  switch (kind) {
+    case JobKind::kModes: return "modes";
+    case JobKind::kFrf: return "frf";
+    case JobKind::kFlutter: return "flutter";
+    case JobKind::kMuval: return "muval";
+    case JobKind::kMurs: return "murs";
+    case JobKind::kRobust: return "robust";
+  }
+  return "?";
+}
+
+StatusOr<JobKind> ParseJobKind(const std::string& name) {
+  for (JobKind k : {JobKind::kModes, JobKind::kFrf, JobKind::kFlutter, JobKind::kMuval,
+                    JobKind::kMurs, JobKind::kRobust})
+    if (name == JobKindName(k)) return k;
+  return InvalidArgument("kind = \"" + name + "\": unknown job kind");
+}
+
+JobResult RunJob(const JobRequest& request, aero::AeroTableCache* cache) {
+  JobResult result;
+  try {
+    StatusOr<json> out = InvalidArgument("unset");
+    switch (request.kind) {
+      case JobKind::kModes: out = RunModes(request); break;
+      case JobKind::kFrf: out = RunFrf(request, cache); break;
+      case JobKind::kFlutter: out = RunFlutter(request, cache); break;
+      default:
+        out = Status(StatusCode::kFailedPrecondition,
+                     std::string("job kind \"") + JobKindName(request.kind) + "\" is not available yet");
+    }
+    if (!out.ok()) {
+      result.status = out.status();
+      return result;
+    }
+    result.json = out->dump();
+  } catch (const std::exception& e) {
+    result.status = Internal(std::string("unexpected exception: ") + e.what());
+  } catch (...) {
+    result.status = Internal("unexpected non-standard exception");
+  }
+  return result;
+}
+
+}  // namespace aeromu::jobs
