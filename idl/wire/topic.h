@@ -135,6 +135,7 @@ class Reader : public Entity {
     dds_entity_t reader;
     void** buffers;
     int32_t n;
+    Loan(dds_entity_t r, void** b, int32_t count) : reader(r), buffers(b), n(count) {}
     Loan(const Loan&) = delete;
     Loan& operator=(const Loan&) = delete;
     ~Loan() {

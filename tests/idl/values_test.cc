@@ -1,0 +1,319 @@
+// Value <-> C conversion of every aeromu topic type (idl/wire/values.h):
+// round trips (empty, typical, max-size, NaN bit patterns) and the bounds
+// checks that reject oversize fields by name. No DDS traffic.
+#include "idl/wire/values.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace aeromu::wire {
+namespace {
+
+// Bitwise equality, so that NaN payloads and -0.0 must survive exactly.
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool SameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+const double kQuietNan = std::numeric_limits<double>::quiet_NaN();
+double PayloadNan() {  // a NaN with a non-default payload
+  uint64_t bits = 0x7ff8000000c0ffeeULL;
+  double d;
+  std::memcpy(&d, &bits, sizeof d);
+  return d;
+}
+
+void ExpectSame(const JobRequestValue& a, const JobRequestValue& b) {
+  EXPECT_EQ(a.header, b.header);
+  EXPECT_EQ(a.kind, b.kind);
+  EXPECT_EQ(a.model_document, b.model_document);
+  EXPECT_EQ(a.model_hash, b.model_hash);
+  EXPECT_TRUE(SameBits(a.speeds_m_s, b.speeds_m_s));
+  EXPECT_TRUE(SameBits(a.frequencies_hz, b.frequencies_hz));
+  EXPECT_EQ(a.sensors, b.sensors);
+  EXPECT_EQ(a.theory, b.theory);
+  EXPECT_EQ(a.uncertainty.coefficients, b.uncertainty.coefficients);
+  EXPECT_EQ(a.uncertainty.structure, b.uncertainty.structure);
+  EXPECT_TRUE(SameBits(a.uncertainty.alpha, b.uncertainty.alpha));
+  ASSERT_EQ(a.measured.size(), b.measured.size());
+  for (size_t i = 0; i < a.measured.size(); ++i) {
+    EXPECT_TRUE(SameBits(a.measured[i].speed_m_s, b.measured[i].speed_m_s));
+    EXPECT_TRUE(SameBits(a.measured[i].frequency_hz, b.measured[i].frequency_hz));
+    EXPECT_EQ(a.measured[i].sensor, b.measured[i].sensor);
+    EXPECT_TRUE(SameBits(a.measured[i].re, b.measured[i].re));
+    EXPECT_TRUE(SameBits(a.measured[i].im, b.measured[i].im)) << i;
+  }
+  EXPECT_EQ(a.chunk, b.chunk);
+}
+
+void ExpectSame(const JobResultValue& a, const JobResultValue& b) {
+  EXPECT_EQ(a.header, b.header);
+  EXPECT_EQ(a.server_id, b.server_id);
+  EXPECT_EQ(a.chunk, b.chunk);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.message, b.message);
+  EXPECT_EQ(a.result_json, b.result_json);
+  ASSERT_EQ(a.arrays.size(), b.arrays.size());
+  for (size_t i = 0; i < a.arrays.size(); ++i) {
+    EXPECT_EQ(a.arrays[i].name, b.arrays[i].name);
+    EXPECT_EQ(a.arrays[i].rows, b.arrays[i].rows);
+    EXPECT_EQ(a.arrays[i].cols, b.arrays[i].cols);
+    EXPECT_TRUE(SameBits(a.arrays[i].data, b.arrays[i].data)) << i;
+  }
+}
+
+template <typename V>
+V RoundTrip(const V& value) {
+  CSample<typename WireTraits<V>::CType> c;
+  const Status st = ToC(value, &c);
+  EXPECT_TRUE(st.ok()) << st;
+  StatusOr<V> back = FromC(c.c());
+  EXPECT_TRUE(back.ok()) << back.status();
+  return back.ok() ? *back : V{};
+}
+
+JobRequestValue TypicalRequest() {
+  JobRequestValue v;
+  v.header = {"host-1234-abcdef", 42, "server-a"};
+  v.kind = JobKind::kMuval;
+  v.model_document = "[structure]\nsemispan = 1.2\n# ünïcode and an embedded \0 NUL byte";
+  v.model_document.push_back('\0');
+  v.model_hash = "sha256:0123456789abcdef";
+  v.speeds_m_s = {10.0, 10.5, kQuietNan, -0.0, std::numeric_limits<double>::infinity()};
+  v.frequencies_hz = {1.0, PayloadNan(), 20.0};
+  v.sensors = {"y1", "y2", ""};
+  v.theory = Theory::kLiftingLine;
+  v.uncertainty = {{"Q_11_c1", "all"}, UncertaintyStructure::kRepeatedReal, 0.13};
+  v.measured = {{15.0, 1.0, "y1", 1.23e-3, -4.5e-4}, {15.0, 1.05, "y2", PayloadNan(), kQuietNan}};
+  v.chunk = {40, 2, 5};
+  return v;
+}
+
+TEST(WireValues, JobRequestTypicalRoundTripPreservesNanBits) {
+  const JobRequestValue v = TypicalRequest();
+  ExpectSame(v, RoundTrip(v));
+}
+
+TEST(WireValues, JobRequestEmptyRoundTrip) {
+  const JobRequestValue v;  // every sequence and string empty
+  const JobRequestValue back = RoundTrip(v);
+  ExpectSame(v, back);
+  EXPECT_TRUE(back.speeds_m_s.empty());
+  EXPECT_TRUE(back.model_document.empty());
+}
+
+TEST(WireValues, JobRequestMaxSizeRoundTrip) {
+  JobRequestValue v;
+  v.header = {std::string(kMaxIdLength, 'c'), UINT64_MAX, std::string(kMaxIdLength, 's')};
+  v.kind = JobKind::kMu;
+  v.model_document.assign(kMaxModelBytes, 'm');
+  v.model_hash.assign(kMaxHashLength, 'h');
+  v.speeds_m_s.resize(kMaxSweepPoints);
+  v.frequencies_hz.resize(kMaxSweepPoints);
+  for (size_t i = 0; i < kMaxSweepPoints; ++i) {
+    v.speeds_m_s[i] = (i % 97 == 0) ? PayloadNan() : 0.5 * static_cast<double>(i);
+    v.frequencies_hz[i] = 1e-3 * static_cast<double>(i);
+  }
+  v.sensors.assign(kMaxSensors, std::string(kMaxNameLength, 'y'));
+  v.uncertainty.coefficients.assign(kMaxCoefficients, std::string(kMaxNameLength, 'q'));
+  v.uncertainty.structure = UncertaintyStructure::kFullComplex;
+  v.uncertainty.alpha = kQuietNan;
+  v.measured.assign(kMaxMeasuredRows, MeasuredPointValue{1.0, 2.0, std::string(kMaxNameLength, 'z'), 3.0, PayloadNan()});
+  v.chunk = {UINT64_MAX, UINT32_MAX, UINT32_MAX};
+  ExpectSame(v, RoundTrip(v));
+}
+
+TEST(WireValues, JobProgressRoundTrip) {
+  for (const JobProgressValue& v :
+       {JobProgressValue{}, JobProgressValue{{"c", 7, ""}, "server-b", 3, 10, "p-k speed 13/191"},
+        JobProgressValue{{std::string(kMaxIdLength, 'c'), 1, ""}, std::string(kMaxIdLength, 's'), UINT64_MAX,
+                         UINT64_MAX, std::string(kMaxMessageLength, 'x')}}) {
+    EXPECT_EQ(v, RoundTrip(v));
+  }
+}
+
+TEST(WireValues, JobResultRoundTripEmptyTypicalAndMax) {
+  ExpectSame(JobResultValue{}, RoundTrip(JobResultValue{}));
+
+  JobResultValue typical;
+  typical.header = {"client", 9, "server-a"};
+  typical.server_id = "server-a";
+  typical.chunk = {9, 0, 1};
+  typical.status = StatusCode::kNotConverged;
+  typical.message = "SolvePk: branch 3 did not converge at 137 m/s";
+  typical.result_json = R"({"flutter":[{"speed_m_s":137.0,"frequency_hz":11.2,"branch":2,"kind":"onset"}]})";
+  typical.arrays = {{"empty", 0, 0, {}}, {"Phi", 2, 3, {1, 2, 3, kQuietNan, 5, PayloadNan()}}};
+  ExpectSame(typical, RoundTrip(typical));
+
+  JobResultValue max;
+  max.header = {std::string(kMaxIdLength, 'c'), UINT64_MAX, std::string(kMaxIdLength, 't')};
+  max.server_id.assign(kMaxIdLength, 's');
+  max.status = StatusCode::kInternal;
+  max.message.assign(kMaxMessageLength, 'e');
+  max.result_json.assign(kMaxResultJsonBytes, '{');
+  max.arrays.assign(kMaxResultArrays, NamedArrayValue{std::string(kMaxNameLength, 'n'), 1, 2, {kQuietNan, -0.0}});
+  max.arrays[0].rows = static_cast<uint32_t>(kMaxArrayDoubles);
+  max.arrays[0].cols = 1;
+  max.arrays[0].data.assign(kMaxArrayDoubles, PayloadNan());
+  ExpectSame(max, RoundTrip(max));
+}
+
+TEST(WireValues, ServerStatusRoundTrip) {
+  for (const ServerStatusValue& v :
+       {ServerStatusValue{}, ServerStatusValue{"server-a", "0.1.0", ServerState::kBusy, 2, 16, 16, 3, 12.5, 99},
+        ServerStatusValue{std::string(kMaxIdLength, 's'), std::string(kMaxNameLength, 'v'), ServerState::kStopping,
+                          UINT32_MAX, UINT32_MAX, UINT32_MAX, UINT32_MAX, 1e9, UINT64_MAX}}) {
+    EXPECT_EQ(v, RoundTrip(v));
+  }
+  ServerStatusValue nan_uptime;
+  nan_uptime.uptime_s = PayloadNan();
+  EXPECT_TRUE(SameBits(RoundTrip(nan_uptime).uptime_s, PayloadNan()));
+}
+
+TEST(WireValues, StatusCodesMapOneToOne) {
+  for (int i = 0; i <= static_cast<int>(StatusCode::kInternal); ++i) {
+    JobResultValue v;
+    v.status = static_cast<StatusCode>(i);
+    v.message = StatusCodeName(v.status);
+    EXPECT_EQ(RoundTrip(v).ToStatus(), v.ToStatus()) << v.message;
+  }
+}
+
+// Expects ToC to fail with kInvalidArgument and a message starting with `field`.
+template <typename V>
+void ExpectRejected(const V& value, const std::string& field) {
+  CSample<typename WireTraits<V>::CType> c;
+  const Status st = ToC(value, &c);
+  EXPECT_EQ(st.code(), StatusCode::kInvalidArgument) << st;
+  EXPECT_EQ(st.message().rfind(field + ":", 0), 0u) << "message '" << st.message() << "' should name " << field;
+}
+
+TEST(WireValues, OversizeFieldsAreRejectedByName) {
+  {
+    JobRequestValue v = TypicalRequest();
+    v.model_document.assign(kMaxModelBytes + 1, 'm');
+    ExpectRejected(v, "JobRequest.model_document");
+    CSample<aeromu_JobRequest> c;
+    const Status st = ToC(v, &c);
+    EXPECT_NE(st.message().find("4194305 bytes exceeds the limit of 4194304"), std::string::npos) << st;
+  }
+  {
+    JobRequestValue v = TypicalRequest();
+    v.header.client_id.assign(kMaxIdLength + 1, 'c');
+    ExpectRejected(v, "JobRequest.header.client_id");
+  }
+  {
+    JobRequestValue v = TypicalRequest();
+    v.header.target_server.assign(kMaxIdLength + 1, 't');
+    ExpectRejected(v, "JobRequest.header.target_server");
+  }
+  {
+    JobRequestValue v = TypicalRequest();
+    v.model_hash.assign(kMaxHashLength + 1, 'h');
+    ExpectRejected(v, "JobRequest.model_hash");
+  }
+  {
+    JobRequestValue v = TypicalRequest();
+    v.speeds_m_s.resize(kMaxSweepPoints + 1);
+    ExpectRejected(v, "JobRequest.speeds_m_s");
+  }
+  {
+    JobRequestValue v = TypicalRequest();
+    v.frequencies_hz.resize(kMaxSweepPoints + 1);
+    ExpectRejected(v, "JobRequest.frequencies_hz");
+  }
+  {
+    JobRequestValue v = TypicalRequest();
+    v.sensors.resize(kMaxSensors + 1);
+    ExpectRejected(v, "JobRequest.sensors");
+    v.sensors = {"y1", std::string(kMaxNameLength + 1, 'y')};
+    ExpectRejected(v, "JobRequest.sensors[1]");
+    v.sensors = {std::string("y\0z", 3)};
+    ExpectRejected(v, "JobRequest.sensors[0]");
+  }
+  {
+    JobRequestValue v = TypicalRequest();
+    v.uncertainty.coefficients.resize(kMaxCoefficients + 1);
+    ExpectRejected(v, "JobRequest.uncertainty.coefficients");
+  }
+  {
+    JobRequestValue v = TypicalRequest();
+    v.measured.resize(kMaxMeasuredRows + 1);
+    ExpectRejected(v, "JobRequest.measured");
+    v.measured.resize(3);
+    v.measured[2].sensor.assign(kMaxNameLength + 1, 's');
+    ExpectRejected(v, "JobRequest.measured[2].sensor");
+  }
+  {
+    JobProgressValue v;
+    v.message.assign(kMaxMessageLength + 1, 'x');
+    ExpectRejected(v, "JobProgress.message");
+    v.message.clear();
+    v.server_id.assign(kMaxIdLength + 1, 's');
+    ExpectRejected(v, "JobProgress.server_id");
+  }
+  {
+    JobResultValue v;
+    v.result_json.assign(kMaxResultJsonBytes + 1, ' ');
+    ExpectRejected(v, "JobResult.result_json");
+    v.result_json.clear();
+    v.arrays.resize(kMaxResultArrays + 1);
+    ExpectRejected(v, "JobResult.arrays");
+    v.arrays.assign(2, NamedArrayValue{});
+    v.arrays[1] = {"big", static_cast<uint32_t>(kMaxArrayDoubles + 1), 1, std::vector<double>(kMaxArrayDoubles + 1)};
+    ExpectRejected(v, "JobResult.arrays[1].data");
+    v.arrays[1] = {"shape", 2, 2, {1, 2, 3}};
+    ExpectRejected(v, "JobResult.arrays[1].data");
+    v.arrays[1] = {std::string(kMaxNameLength + 1, 'n'), 0, 0, {}};
+    ExpectRejected(v, "JobResult.arrays[1].name");
+    v.arrays.clear();
+    v.message.assign(kMaxMessageLength + 1, 'm');
+    ExpectRejected(v, "JobResult.message");
+  }
+  {
+    ServerStatusValue v;
+    v.server_id.assign(kMaxIdLength + 1, 's');
+    ExpectRejected(v, "ServerStatus.server_id");
+    v.server_id = "s";
+    v.version.assign(kMaxNameLength + 1, 'v');
+    ExpectRejected(v, "ServerStatus.version");
+  }
+}
+
+TEST(WireValues, FromCRejectsUnknownEnumByName) {
+  CSample<aeromu_JobRequest> c;
+  ASSERT_TRUE(ToC(TypicalRequest(), &c).ok());
+  c.c().kind = static_cast<aeromu_JobKind>(99);
+  StatusOr<JobRequestValue> v = FromC(c.c());
+  ASSERT_FALSE(v.ok());
+  EXPECT_EQ(v.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(v.status().message().find("JobRequest.kind: unknown value 99"), std::string::npos) << v.status();
+
+  CSample<aeromu_JobResult> r;
+  ASSERT_TRUE(ToC(JobResultValue{}, &r).ok());
+  r.c().status = static_cast<aeromu_StatusCode>(10);
+  EXPECT_NE(FromC(r.c()).status().message().find("JobResult.status"), std::string::npos);
+}
+
+TEST(WireValues, ToCBorrowsBulkDataWithoutCopy) {
+  // dds.md §2.6: dds_write serialises synchronously, so doubles are lent, not copied,
+  // and nothing is marked for Cyclone to free.
+  const JobRequestValue v = TypicalRequest();
+  CSample<aeromu_JobRequest> c;
+  ASSERT_TRUE(ToC(v, &c).ok());
+  EXPECT_EQ(c.c().speeds_m_s._buffer, v.speeds_m_s.data());
+  EXPECT_FALSE(c.c().speeds_m_s._release);
+  EXPECT_FALSE(c.c().model_document._release);
+  EXPECT_FALSE(c.c().sensors._release);
+  EXPECT_FALSE(c.c().measured._release);
+  CSample<aeromu_JobRequest> moved = std::move(c);  // storage stays put across a move
+  EXPECT_EQ(std::string(moved.c().sensors._buffer[1]), "y2");
+}
+
+}  // namespace
+}  // namespace aeromu::wire

@@ -1,0 +1,365 @@
+// aeromu::wire on loopback (integration): participants use
+// tests/data/cyclonedds-loopback.xml (lo only, multicast off, peer 127.0.0.1),
+// taken from CYCLONEDDS_URI as set by CTest. Each test has its own domain id
+// (171..189) and every wait is bounded in count and time. Samples are filtered
+// by a per-process client id, so a concurrent run on the same host cannot
+// confuse a test.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "idl/wire/wire.h"
+
+namespace aeromu::wire {
+namespace {
+
+using namespace std::chrono_literals;
+
+constexpr auto kWait = 5s;        // upper bound of any single wait
+constexpr int kMaxRounds = 100;   // upper bound of any polling loop
+
+std::string TestDataConfig() { return std::string(AEROMU_SOURCE_DIR) + "/tests/data/cyclonedds-loopback.xml"; }
+
+// "" (= use CYCLONEDDS_URI, as CTest sets it) or, when run by hand, the file itself.
+std::string LoopbackConfig() {
+  const char* env = std::getenv("CYCLONEDDS_URI");
+  return (env != nullptr && env[0] != '\0') ? std::string() : TestDataConfig();
+}
+
+std::string UniqueClientId() {
+  std::random_device rd;
+  return "test-" + std::to_string(::getpid()) + "-" + std::to_string(rd());
+}
+
+// Restores CYCLONEDDS_URI on scope exit.
+class ScopedEnv {
+ public:
+  explicit ScopedEnv(const char* name) : name_(name) {
+    if (const char* v = std::getenv(name)) old_ = v;
+  }
+  ~ScopedEnv() {
+    if (old_) ::setenv(name_, old_->c_str(), 1);
+    else ::unsetenv(name_);
+  }
+
+ private:
+  const char* name_;
+  std::optional<std::string> old_;
+};
+
+// Takes samples of `reader` until `want` samples pass `keep` or kWait passes.
+template <typename V, typename Keep>
+std::vector<Sample<V>> TakeUntil(const Participant& p, Reader<V>& reader, size_t want, Keep keep) {
+  std::vector<Sample<V>> got;
+  auto ws = WaitSet::Create(p);
+  auto rc = ReadCondition::Create(reader);
+  EXPECT_TRUE(ws.ok() && rc.ok());
+  if (!ws.ok() || !rc.ok()) return got;
+  EXPECT_TRUE(ws->Attach(*rc, 1).ok());
+  const auto deadline = std::chrono::steady_clock::now() + kWait;
+  for (int round = 0; round < kMaxRounds && got.size() < want && std::chrono::steady_clock::now() < deadline;
+       ++round) {
+    auto woke = ws->Wait(std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - std::chrono::steady_clock::now()));
+    EXPECT_TRUE(woke.ok()) << woke.status();
+    auto taken = reader.Take();
+    EXPECT_TRUE(taken.ok()) << taken.status();
+    if (!taken.ok()) break;
+    for (auto& s : *taken) {
+      if (keep(s)) got.push_back(std::move(s));
+    }
+  }
+  return got;
+}
+
+bool SameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+TEST(WireParticipant, RefusesToStartWithoutConfig) {
+  ScopedEnv env("CYCLONEDDS_URI");
+  ::unsetenv("CYCLONEDDS_URI");
+  StatusOr<Participant> p = Participant::Create(171);
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.status().code(), StatusCode::kFailedPrecondition);
+  EXPECT_NE(p.status().message().find("no Cyclone DDS configuration"), std::string::npos) << p.status();
+  EXPECT_NE(p.status().message().find("CYCLONEDDS_URI"), std::string::npos) << p.status();
+  EXPECT_NE(p.status().message().find("--dds-config"), std::string::npos) << p.status();
+
+  ::setenv("CYCLONEDDS_URI", "", 1);  // set but empty counts as not set
+  EXPECT_EQ(Participant::Create(171).status().code(), StatusCode::kFailedPrecondition);
+}
+
+TEST(WireParticipant, MissingConfigFileIsNamed) {
+  StatusOr<Participant> p = Participant::Create(172, "/nonexistent/aeromu-dds.xml");
+  ASSERT_FALSE(p.ok());
+  EXPECT_EQ(p.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(p.status().message().find("/nonexistent/aeromu-dds.xml"), std::string::npos) << p.status();
+
+  ScopedEnv env("CYCLONEDDS_URI");
+  ::setenv("CYCLONEDDS_URI", "file:///nonexistent/env.xml", 1);
+  p = Participant::Create(172);
+  ASSERT_FALSE(p.ok());
+  EXPECT_NE(p.status().message().find("CYCLONEDDS_URI"), std::string::npos) << p.status();
+}
+
+TEST(WireParticipant, ExplicitPathAndEnvBothWork) {
+  {
+    StatusOr<Participant> p = Participant::Create(173, TestDataConfig());
+    ASSERT_TRUE(p.ok()) << p.status();
+    EXPECT_EQ(p->config(), "file://" + TestDataConfig());
+    // A second participant of the same domain must agree on the configuration.
+    StatusOr<Participant> same = Participant::Create(173, "file://" + TestDataConfig());
+    EXPECT_TRUE(same.ok()) << same.status();
+    StatusOr<Participant> other = Participant::Create(173, "<CycloneDDS/>");
+    ASSERT_FALSE(other.ok());
+    EXPECT_EQ(other.status().code(), StatusCode::kFailedPrecondition);
+  }
+  ScopedEnv env("CYCLONEDDS_URI");
+  ::setenv("CYCLONEDDS_URI", ("file://" + TestDataConfig()).c_str(), 1);
+  StatusOr<Participant> p = Participant::Create(173);  // the domain was released above
+  ASSERT_TRUE(p.ok()) << p.status();
+  EXPECT_EQ(Participant::Create(231, TestDataConfig()).status().code(), StatusCode::kInvalidArgument);
+}
+
+TEST(WireLoopback, RequestPublishedReceivedAndIdentical) {
+  auto server = Participant::Create(174, LoopbackConfig());
+  auto client = Participant::Create(174, LoopbackConfig());
+  ASSERT_TRUE(server.ok()) << server.status();
+  ASSERT_TRUE(client.ok()) << client.status();
+  auto server_topic = Topic<JobRequestValue>::Create(*server);
+  auto client_topic = Topic<JobRequestValue>::Create(*client);
+  ASSERT_TRUE(server_topic.ok()) << server_topic.status();
+  ASSERT_TRUE(client_topic.ok()) << client_topic.status();
+  auto reader = Reader<JobRequestValue>::Create(*server, *server_topic, JobRequestReaderQos());
+  auto writer = Writer<JobRequestValue>::Create(*client, *client_topic, JobRequestWriterQos());
+  ASSERT_TRUE(reader.ok()) << reader.status();
+  ASSERT_TRUE(writer.ok()) << writer.status();
+  ASSERT_TRUE(writer->WaitForReaders(1, kWait).ok());  // dds.md P5: wait for the match first
+  ASSERT_TRUE(reader->WaitForWriters(1, kWait).ok());
+
+  const std::string client_id = UniqueClientId();
+  JobRequestValue req;
+  req.header = {client_id, 1, "server-x"};
+  req.kind = JobKind::kFlutter;
+  req.model_document.assign(1 << 20, 'm');  // 1 MiB: fragmented on the wire
+  req.model_hash = "sha256:feed";
+  for (int i = 0; i < 10000; ++i) req.speeds_m_s.push_back(10.0 + 0.01 * i);
+  req.speeds_m_s[17] = std::numeric_limits<double>::quiet_NaN();
+  req.frequencies_hz = {};
+  req.sensors = {"y1", "y2"};
+  req.theory = Theory::kStrip;
+  req.uncertainty = {{"all"}, UncertaintyStructure::kRepeatedComplex, 0.13};
+  req.measured = {{15.0, 1.0, "y1", 1e-3, -4e-4}};
+  req.chunk = {1, 0, 1};
+  ASSERT_TRUE(writer->Write(req).ok());
+
+  auto got = TakeUntil(*server, *reader, 1, [&](const Sample<JobRequestValue>& s) {
+    return s.valid() && s.value.header.client_id == client_id;
+  });
+  ASSERT_EQ(got.size(), 1u);
+  const JobRequestValue& r = got[0].value;
+  EXPECT_EQ(r.header, req.header);
+  EXPECT_EQ(r.kind, req.kind);
+  EXPECT_EQ(r.model_document, req.model_document);
+  EXPECT_TRUE(SameBits(r.speeds_m_s, req.speeds_m_s));
+  EXPECT_TRUE(std::isnan(r.speeds_m_s[17]));
+  EXPECT_EQ(r.sensors, req.sensors);
+  EXPECT_EQ(r.uncertainty, req.uncertainty);
+  EXPECT_EQ(r.measured, req.measured);
+  EXPECT_EQ(r.chunk, req.chunk);
+
+  // Unregister = "done" (not alive, no writers), dispose = "cancel" (dds.md P3).
+  JobRequestValue cancel = req;
+  cancel.header.job_id = 2;
+  ASSERT_TRUE(writer->Write(cancel).ok());
+  ASSERT_TRUE(writer->Unregister(req).ok());
+  ASSERT_TRUE(writer->Dispose(cancel).ok());
+  std::optional<dds_instance_state_t> job1, job2;
+  // Job 2's valid sample may still be unread when its dispose arrives; then it carries
+  // the DISPOSED state itself instead of an extra invalid sample.
+  auto states = TakeUntil(*server, *reader, 2, [&](const Sample<JobRequestValue>& s) {
+    if (s.value.header.client_id != client_id || s.info.instance_state == DDS_IST_ALIVE) return false;
+    (s.value.header.job_id == 1 ? job1 : job2) = s.info.instance_state;
+    return true;
+  });
+  ASSERT_EQ(states.size(), 2u);
+  for (const auto& s : states) {
+    if (s.value.header.job_id == 1) {
+      EXPECT_FALSE(s.valid());  // unregister notification: key fields only
+    }
+  }
+  EXPECT_EQ(job1, DDS_IST_NOT_ALIVE_NO_WRITERS);
+  EXPECT_EQ(job2, DDS_IST_NOT_ALIVE_DISPOSED);
+}
+
+TEST(WireLoopback, CycloneRejectsSampleBeyondIdlBound) {
+  // The IDL bounds are enforced by Cyclone itself, not only by ToC.
+  auto p = Participant::Create(175, LoopbackConfig());
+  ASSERT_TRUE(p.ok()) << p.status();
+  auto topic = Topic<JobRequestValue>::Create(*p);
+  ASSERT_TRUE(topic.ok()) << topic.status();
+  auto writer = Writer<JobRequestValue>::Create(*p, *topic, JobRequestWriterQos());
+  ASSERT_TRUE(writer.ok()) << writer.status();
+  std::vector<double> too_many(kMaxSweepPoints + 1, 1.0);
+  CSample<aeromu_JobRequest> c;
+  ASSERT_TRUE(ToC(JobRequestValue{}, &c).ok());
+  c.c().speeds_m_s._length = c.c().speeds_m_s._maximum = static_cast<uint32_t>(too_many.size());
+  c.c().speeds_m_s._buffer = too_many.data();
+  EXPECT_LT(dds_write(writer->handle(), &c.c()), 0);
+}
+
+TEST(WireLoopback, ResultsRoutedByClientPartition) {
+  auto server = Participant::Create(176, LoopbackConfig());
+  auto client = Participant::Create(176, LoopbackConfig());
+  ASSERT_TRUE(server.ok() && client.ok());
+  const std::string client_id = UniqueClientId();
+  auto pub = Publisher::Create(*server, PartitionQos(ClientPartition(client_id)));
+  auto mine = Subscriber::Create(*client, PartitionQos(ClientPartition(client_id)));
+  auto other = Subscriber::Create(*client, PartitionQos(ClientPartition(client_id + "-other")));
+  ASSERT_TRUE(pub.ok() && mine.ok() && other.ok());
+  auto st = Topic<JobResultValue>::Create(*server);
+  auto ct = Topic<JobResultValue>::Create(*client);
+  ASSERT_TRUE(st.ok() && ct.ok());
+  auto writer = Writer<JobResultValue>::Create(*pub, *st, JobResultQos());
+  auto my_reader = Reader<JobResultValue>::Create(*mine, *ct, JobResultQos());
+  auto other_reader = Reader<JobResultValue>::Create(*other, *ct, JobResultQos());
+  ASSERT_TRUE(writer.ok() && my_reader.ok() && other_reader.ok());
+  ASSERT_TRUE(my_reader->WaitForWriters(1, kWait).ok());
+  EXPECT_EQ(*other_reader->MatchedWriters(), 0u);
+
+  JobResultValue result;
+  result.header = {client_id, 5, ""};
+  result.server_id = "server-x";
+  result.status = StatusCode::kNumericalIssue;
+  result.message = "CHOLMOD: not positive definite";
+  result.result_json = "{}";
+  result.arrays = {{"omega", 3, 1, {1.0, 2.0, std::numeric_limits<double>::quiet_NaN()}}};
+  ASSERT_TRUE(writer->Write(result).ok());
+  auto got = TakeUntil(*client, *my_reader, 1, [&](const Sample<JobResultValue>& s) {
+    return s.valid() && s.value.header.client_id == client_id;
+  });
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].value.ToStatus(), result.ToStatus());
+  EXPECT_EQ(got[0].value.result_json, "{}");
+  ASSERT_EQ(got[0].value.arrays.size(), 1u);
+  EXPECT_TRUE(SameBits(got[0].value.arrays[0].data, result.arrays[0].data));
+  auto none = other_reader->Take();
+  ASSERT_TRUE(none.ok());
+  EXPECT_TRUE(none->empty());
+}
+
+TEST(WireLoopback, LateJoinerGetsLastServerStatus) {
+  auto server = Participant::Create(177, LoopbackConfig());
+  ASSERT_TRUE(server.ok()) << server.status();
+  auto st = Topic<ServerStatusValue>::Create(*server);
+  ASSERT_TRUE(st.ok());
+  auto writer = Writer<ServerStatusValue>::Create(*server, *st, ServerStatusWriterQos());
+  ASSERT_TRUE(writer.ok()) << writer.status();
+  const std::string server_id = UniqueClientId();
+  ServerStatusValue status{server_id, "0.1.0", ServerState::kReady, 2, 0, 16, 0, 0.5, 0};
+  ASSERT_TRUE(writer->Write(status).ok());
+  status.queue_length = 3;
+  status.state = ServerState::kBusy;
+  ASSERT_TRUE(writer->Write(status).ok());
+
+  auto client = Participant::Create(177, LoopbackConfig());  // joins after the writes
+  ASSERT_TRUE(client.ok());
+  auto ct = Topic<ServerStatusValue>::Create(*client);
+  ASSERT_TRUE(ct.ok());
+  auto reader = Reader<ServerStatusValue>::Create(*client, *ct, ServerStatusReaderQos());
+  ASSERT_TRUE(reader.ok()) << reader.status();
+  auto got = TakeUntil(*client, *reader, 1, [&](const Sample<ServerStatusValue>& s) {
+    return s.valid() && s.value.server_id == server_id;
+  });
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0].value, status);  // KEEP_LAST 1: only the latest
+}
+
+TEST(WireRaii, DeletingParticipantBeforeChildrenIsSafe) {
+  std::vector<Status> logged;
+  SetLogHook([&](const Status& s) { logged.push_back(s); });
+  {
+    std::optional<Participant> p;
+    {
+      auto created = Participant::Create(178, LoopbackConfig());
+      ASSERT_TRUE(created.ok()) << created.status();
+      p.emplace(std::move(created).value());
+    }
+    auto topic = Topic<JobProgressValue>::Create(*p);
+    ASSERT_TRUE(topic.ok());
+    auto writer = Writer<JobProgressValue>::Create(*p, *topic, JobProgressQos());
+    auto reader = Reader<JobProgressValue>::Create(*p, *topic, JobProgressQos());
+    auto ws = WaitSet::Create(*p);
+    auto guard = GuardCondition::Create(*p);
+    ASSERT_TRUE(writer.ok() && reader.ok() && ws.ok() && guard.ok());
+    auto rc = ReadCondition::Create(*reader);
+    ASSERT_TRUE(rc.ok());
+    ASSERT_TRUE(ws->Attach(*guard, 7).ok());
+    ASSERT_TRUE(guard->Trigger().ok());
+    auto woke = ws->Wait(kWait);
+    ASSERT_TRUE(woke.ok());
+    ASSERT_EQ(*woke, std::vector<intptr_t>{7});
+    EXPECT_TRUE(*guard->TakeTriggered());
+
+    // Participant (and its domain, so the whole library) goes first ...
+    p.reset();
+    // ... the children's handles are dead: calls fail cleanly with a Status ...
+    JobProgressValue progress;
+    progress.header.client_id = "c";
+    const Status w = writer->Write(progress);
+    EXPECT_FALSE(w.ok());
+    EXPECT_NE(w.message().find("Writer<JobProgress>::Write"), std::string::npos) << w;
+    EXPECT_FALSE(reader->Take().ok());
+    EXPECT_FALSE(guard->Trigger().ok());
+    // ... and their destructors (end of scope) tolerate the deleted parent.
+  }
+  // Moved-from wrappers own nothing.
+  {
+    auto created = Participant::Create(178, LoopbackConfig());
+    ASSERT_TRUE(created.ok()) << created.status();
+    Participant a = std::move(created).value();
+    Participant b = std::move(a);
+    EXPECT_FALSE(a.valid());
+    EXPECT_TRUE(b.valid());
+    auto t = Topic<JobResultValue>::Create(b);
+    ASSERT_TRUE(t.ok());
+    b.Reset();  // explicit early delete of the participant only
+  }
+  SetLogHook(nullptr);
+  EXPECT_TRUE(logged.empty()) << logged.front();
+}
+
+TEST(WireQos, ProfilesMatchBetweenWriterAndReader) {
+  // Offered deadline/lease must not exceed the requested ones, and a
+  // TRANSIENT_LOCAL reader needs a TRANSIENT_LOCAL writer; check each profile pair matches.
+  auto p = Participant::Create(179, LoopbackConfig());
+  ASSERT_TRUE(p.ok()) << p.status();
+  auto progress = Topic<JobProgressValue>::Create(*p);
+  auto result = Topic<JobResultValue>::Create(*p);
+  auto status = Topic<ServerStatusValue>::Create(*p);
+  ASSERT_TRUE(progress.ok() && result.ok() && status.ok());
+  auto pw = Writer<JobProgressValue>::Create(*p, *progress, JobProgressQos());
+  auto pr = Reader<JobProgressValue>::Create(*p, *progress, JobProgressQos());
+  auto rw = Writer<JobResultValue>::Create(*p, *result, JobResultQos());
+  auto rr = Reader<JobResultValue>::Create(*p, *result, JobResultQos());
+  auto sw = Writer<ServerStatusValue>::Create(*p, *status, ServerStatusWriterQos());
+  auto sr = Reader<ServerStatusValue>::Create(*p, *status, ServerStatusReaderQos());
+  ASSERT_TRUE(pw.ok() && pr.ok() && rw.ok() && rr.ok() && sw.ok() && sr.ok());
+  EXPECT_TRUE(pw->WaitForReaders(1, kWait).ok());
+  EXPECT_TRUE(rw->WaitForReaders(1, kWait).ok());
+  EXPECT_TRUE(sw->WaitForReaders(1, kWait).ok());
+  // A bounded wait that cannot succeed reports kDeadlineExceeded.
+  const Status timeout = pw->WaitForReaders(2, 50ms);
+  EXPECT_EQ(timeout.code(), StatusCode::kDeadlineExceeded) << timeout;
+}
+
+}  // namespace
+}  // namespace aeromu::wire
