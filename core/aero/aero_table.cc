@@ -21,9 +21,9 @@ namespace {
 // Grid: k_i = k_max s_i^3 with s_i = i/(n-1) uniform. The cubic map clusters the
 // points towards k = 0, where A(k) ~ A(0) + k log k (...): in s the leading
 // singular term becomes s^3 log s, smooth enough for a cubic spline.
-constexpr double kGridPower = 3.0;
+constexpr double kGridPower = 4.0;
 
-double SOfK(double k, double k_max) { return std::cbrt(k / k_max); }
+double SOfK(double k, double k_max) { return std::sqrt(std::sqrt(k / k_max)); }
 
 // Cubic spline in s on a uniform grid with not-a-knot ends, all columns of Y at
 // once (Y: n x E values, returns n x E second derivatives d^2y/ds^2).
