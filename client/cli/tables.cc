@@ -40,6 +40,8 @@ void PrintTable(jobs::JobKind kind, const nlohmann::json& r, std::ostream& os) {
         os << F("%11.4f", c["speed_m_s"].get<double>()) << F("  %14.4f", c["frequency_hz"].get<double>())
            << I("  %6d", c["branch"].get<int>()) << "  " << c["kind"].get<std::string>()
            << (c["divergence"].get<bool>() ? " (divergence)" : "") << "\n";
+      if (r["divergence_speed_m_s"].is_number())
+        os << "static divergence: " << F("%.4f", r["divergence_speed_m_s"].get<double>()) << " m/s\n";
       const auto& s = r["summary"];
       os << "p-k: " << s["eigen_solves"] << " eigen solves, " << s["step_refinements"]
          << " step refinements, " << s["unconverged_points"] << " unconverged points, "

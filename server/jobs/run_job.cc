@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/aeroelastic/divergence.h"
 #include "core/aeroelastic/frequency_response.h"
 #include "core/aeroelastic/pk_method.h"
 #include "core/aeroelastic/wing_system.h"
@@ -116,6 +117,8 @@ StatusOr<json> RunFlutter(const JobRequest& r, aero::AeroTableCache* cache) {
     brs.push_back({{"branch", b.branch}, {"points", pts}});
   }
   out["branches"] = brs;
+  AEROMU_ASSIGN_OR_RETURN(const aeroelastic::DivergenceResult div, aeroelastic::SolveDivergence(ws.system));
+  out["divergence_speed_m_s"] = div.speed_m_s ? json(*div.speed_m_s) : json(nullptr);
   out["summary"] = {{"eigen_solves", pk.summary.eigen_solves},
                     {"step_refinements", pk.summary.step_refinements},
                     {"unconverged_points", pk.summary.unconverged_points},

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include "core/aeroelastic/divergence.h"
 #include "core/aeroelastic/flutter_determinant.h"
+
+#include <cmath>
 #include "core/aeroelastic/pk_method.h"
 
 namespace aeromu::aeroelastic {
@@ -53,6 +56,24 @@ TEST(TypicalSection, DeterminantSolveAgreesWithPk) {
   ASSERT_TRUE(pk.ok());
   ASSERT_FALSE(pk->crossings.empty());
   EXPECT_NEAR(pk->crossings.front().speed_m_s, fp->speed_m_s, 1e-6 * fp->speed_m_s);
+}
+
+}  // namespace
+}  // namespace aeromu::aeroelastic
+
+namespace aeromu::aeroelastic {
+namespace {
+
+TEST(TypicalSection, StaticDivergenceMatchesClosedForm) {
+  // Hodges & Pierce (2002) §5.2 / physics.md §6.2: U_D/(b omega_theta) =
+  // sqrt(mu r^2 / (2 (a + 1/2))) = sqrt(8) for the section above (exact; 1e-9).
+  TypicalSection s;
+  const StatusOr<AeroelasticSystem> sys = MakeTypicalSectionSystem(s);
+  ASSERT_TRUE(sys.ok());
+  const StatusOr<DivergenceResult> d = SolveDivergence(*sys);
+  ASSERT_TRUE(d.ok()) << d.status();
+  ASSERT_TRUE(d->speed_m_s.has_value());
+  EXPECT_NEAR(*d->speed_m_s / (s.b * s.omega_theta), std::sqrt(8.0), 1e-9);
 }
 
 }  // namespace
