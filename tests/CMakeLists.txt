@@ -1,4 +1,5 @@
 add_subdirectory(core)
+add_subdirectory(client)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/idl/CMakeLists.txt)
   add_subdirectory(idl)
 endif()

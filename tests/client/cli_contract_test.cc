@@ -1,0 +1,103 @@
+// The CLI contract (shared/contracts/cli.md) exercised through the real `aeromu`
+// binary: JSON fields, exit codes, and published reference values.
+#include <array>
+#include <cstdio>
+#include <numbers>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+CliRun RunCli(const std::string& args) {
+  const std::string err_file = ::testing::TempDir() + "/aeromu_cli_stderr.txt";
+  const std::string cmd = std::string(AEROMU_CLI) + " " + args + " 2>" + err_file;
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (FILE* e = fopen(err_file.c_str(), "r")) {
+    while ((n = fread(buf.data(), 1, buf.size(), e)) > 0) r.err.append(buf.data(), n);
+    fclose(e);
+  }
+  return r;
+}
+
+const std::string kGoland = std::string(AEROMU_SOURCE_DIR) + "/models/goland.toml";
+const std::string kKth = std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml";
+
+TEST(CliContract, GolandModes) {
+  // Goland wing, first bending 7.66 Hz and first torsion 15.24 Hz (physics.md
+  // §6.3: 48.15 / 95.71 rad/s, independent 40-element FE [calc]); 0.5 %.
+  const CliRun r = RunCli("modes " + kGoland + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_GE(j["modes"].size(), 2u);
+  EXPECT_EQ(j["modes"][0]["index"], 1);
+  EXPECT_NEAR(j["modes"][0]["frequency_hz"].get<double>(), 7.66, 0.005 * 7.66);
+  EXPECT_NEAR(j["modes"][1]["frequency_hz"].get<double>(), 15.24, 0.005 * 15.24);
+  for (size_t i = 1; i < j["modes"].size(); ++i)
+    EXPECT_GT(j["modes"][i]["frequency_hz"].get<double>(), j["modes"][i - 1]["frequency_hz"].get<double>());
+}
+
+TEST(CliContract, GolandStripFlutter) {
+  // Goland strip-theory flutter at sea level: ~137 m/s, ~70 rad/s (Goland 1945 as
+  // quoted by physics.md §6.3; independent FE + Theodorsen [calc]: 137.00 m/s,
+  // 70.03 rad/s with 20 elements). Brief: within 1 %.
+  const CliRun r = RunCli("flutter " + kGoland + " --speeds 100:160:1 --theory strip --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_FALSE(j["flutter"].empty());
+  const auto& c = j["flutter"][0];
+  EXPECT_EQ(c["kind"], "onset");
+  EXPECT_NEAR(c["speed_m_s"].get<double>(), 137.0, 0.01 * 137.0);
+  EXPECT_NEAR(2.0 * std::numbers::pi * c["frequency_hz"].get<double>(), 70.0, 0.01 * 70.0);
+  ASSERT_FALSE(j["branches"].empty());
+  const auto& pt = j["branches"][0]["points"][0];
+  EXPECT_TRUE(pt.contains("speed_m_s") && pt.contains("re") && pt.contains("im"));
+}
+
+TEST(CliContract, FrfSignAndShape) {
+  // model-format.md: a static delta > 0 (trailing edge down) raises lift, so the
+  // quasi-static response y/delta at a low frequency is positive at every sensor.
+  const CliRun r = RunCli("frf " + kKth + " --speed 10 --freqs 0.01:0.05:0.02 --theory strip --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["speed_m_s"].get<double>(), 10.0);
+  ASSERT_EQ(j["sensors"].size(), 4u);
+  for (const auto& s : j["sensors"]) {
+    ASSERT_EQ(s["points"].size(), 3u);
+    EXPECT_GT(s["points"][0]["re"].get<double>(), 0.0) << s["name"];
+  }
+  const CliRun one = RunCli("frf " + kKth + " --speed 10 --freqs 1:2:1 --sensor y3 --json");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(nlohmann::json::parse(one.out)["sensors"][0]["name"], "y3");
+}
+
+TEST(CliContract, BadInputNamesTheField) {
+  CliRun r = RunCli("flutter " + kGoland + " --speeds 10:5:1 --json");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--speeds"), std::string::npos) << r.err;
+  r = RunCli("frf " + kKth + " --speed 10 --freqs 1:2:1 --sensor nope --json");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("nope"), std::string::npos) << r.err;
+  r = RunCli("modes /nonexistent/model.toml");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("/nonexistent/model.toml"), std::string::npos) << r.err;
+  r = RunCli("frf " + kKth + " --speed 10 --freqs 0:1e9:1 --json");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("limit"), std::string::npos) << r.err;
+}
+
+}  // namespace

@@ -1,0 +1,110 @@
+// Model-file errors name the key (shared/contracts/model-format.md: "Unknown keys
+// and out-of-range values are errors that name the key").
+#include "core/io/model_file.h"
+
+#include <gtest/gtest.h>
+
+namespace aeromu::io {
+namespace {
+
+const char* kValid = R"(
+name = "plate"
+[structure]
+semispan = 1.0
+elements = 8
+modes = 4
+modal_damping = 0.01
+[[structure.stations]]
+y = 0.0
+chord = 0.3
+elastic_axis = 0.4
+mass_axis = 0.5
+mass = 2.0
+inertia = 0.02
+EI = 50.0
+GJ = 30.0
+[[structure.stations]]
+y = 1.0
+chord = 0.3
+elastic_axis = 0.4
+mass_axis = 0.5
+mass = 2.0
+inertia = 0.02
+EI = 50.0
+GJ = 30.0
+[flap]
+y_start = 0.2
+y_end = 0.8
+hinge = 0.8
+[[sensors]]
+name = "y1"
+y = 0.9
+x = 0.05
+[aero]
+theory = "lifting-line"
+density = 1.2
+terms = 5
+)";
+
+std::string Replace(std::string s, const std::string& from, const std::string& to) {
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return s.replace(pos, from.size(), to);
+}
+
+void ExpectErrorNaming(const std::string& text, const std::string& key) {
+  const auto m = ParseModel(text, "test.toml");
+  ASSERT_FALSE(m.ok()) << "expected an error naming " << key;
+  EXPECT_EQ(m.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(m.status().message().find(key), std::string::npos) << m.status().message();
+}
+
+TEST(ParseModel, ReadsEveryContractKey) {
+  const auto m = ParseModel(kValid);
+  ASSERT_TRUE(m.ok()) << m.status();
+  EXPECT_EQ(m->name, "plate");
+  EXPECT_EQ(m->structure.elements, 8);
+  EXPECT_EQ(m->structure.stations.size(), 2u);
+  EXPECT_DOUBLE_EQ(m->structure.stations[1].GJ, 30.0);
+  ASSERT_TRUE(m->structure.flap.has_value());
+  EXPECT_DOUBLE_EQ(m->structure.flap->hinge, 0.8);
+  EXPECT_EQ(m->structure.sensors[0].name, "y1");
+  EXPECT_EQ(m->aero.theory, aero::Theory::kLiftingLine);
+  EXPECT_EQ(m->aero.terms, 5);
+}
+
+TEST(ParseModel, MissingKeyIsNamed) {
+  ExpectErrorNaming(Replace(kValid, "semispan = 1.0\n", ""), "structure.semispan");
+  ExpectErrorNaming(Replace(kValid, "EI = 50.0\nGJ = 30.0\n[[structure.stations]]", "GJ = 30.0\n[[structure.stations]]"),
+                    "structure.stations[0].EI");
+}
+
+TEST(ParseModel, NegativeStiffnessIsNamed) {
+  ExpectErrorNaming(Replace(kValid, "GJ = 30.0\n[flap]", "GJ = -30.0\n[flap]"), "structure.stations[1].GJ");
+}
+
+TEST(ParseModel, StationsOutOfOrderAreNamed) {
+  std::string t = Replace(kValid, "y = 1.0\nchord", "y = 0.0\nchord");
+  ExpectErrorNaming(t, "structure.stations[1].y");
+}
+
+TEST(ParseModel, UnknownKeysTypesAndSyntaxAreNamed) {
+  ExpectErrorNaming(Replace(kValid, "modes = 4", "modes = 4\nmodez = 3"), "structure.modez");
+  ExpectErrorNaming(Replace(kValid, "terms = 5", "terms = \"five\""), "aero.terms");
+  ExpectErrorNaming(Replace(kValid, "theory = \"lifting-line\"", "theory = \"vortex\""), "aero.theory");
+  ExpectErrorNaming(Replace(kValid, "density = 1.2", "density = nan"), "aero.density");
+  ExpectErrorNaming(Replace(kValid, "[aero]", "[aero"), "test.toml:");
+}
+
+TEST(ModelContentHash, DependsOnContentNotLayout) {
+  const auto a = ParseModel(kValid);
+  const auto b = ParseModel(std::string("# a comment\n") + Replace(kValid, "mass = 2.0", "mass =   2.00"));
+  const auto c = ParseModel(Replace(kValid, "mass = 2.0", "mass = 2.1"));
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+  EXPECT_EQ(ModelContentHash(*a), ModelContentHash(*b));
+  EXPECT_NE(ModelContentHash(*a), ModelContentHash(*c));
+  EXPECT_EQ(ModelContentHash(*a).size(), 16u);
+}
+
+}  // namespace
+}  // namespace aeromu::io
