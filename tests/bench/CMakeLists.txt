@@ -1,0 +1,11 @@
+# Google Benchmark programs, one executable per *_benchmark.cc (built only with
+# -DAEROMU_BUILD_BENCHMARKS=ON). Not registered with CTest.
+find_package(benchmark REQUIRED)
+file(GLOB _benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_benchmark.cc)
+foreach(_b ${_benches})
+  get_filename_component(_name ${_b} NAME_WE)
+  add_executable(${_name} ${_b})
+  target_link_libraries(${_name} PRIVATE
+    aeromu::aero aeromu::structure aeromu::common benchmark::benchmark benchmark::benchmark_main)
+  target_compile_definitions(${_name} PRIVATE AEROMU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
