@@ -1,0 +1,79 @@
+// Planform-level lifting-line solver (physics.md §3.2-3.3, Eq. (5) of Borglund):
+// collocation of the strip relation
+//   Gamma/u = 2 pi b g(k_loc) (Q/u - w_i/u),   k_loc = k b(y)/b_ref,
+// with Gamma/u = sum_n gamma_n phi_n(y) and w_i/u = sum_n gamma_n D_n(y) (lifting_line_kernel.h).
+// Needs only the planform b(y) (and a, c for the loads), not a structural model, so the
+// steady and unsteady wing-level checks can be made without one. Internal to lifting_line.cc.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "core/aero/aero_settings.h"
+#include "core/aero/lifting_line_kernel.h"
+#include "core/aero/theodorsen.h"
+#include "core/common/status.h"
+
+namespace aeromu::aero::lifting_line {
+
+/// Collocation stations theta_j (y_j = L cos theta_j), j = 1..N.
+enum class Collocation {
+  kMidpoint,  ///< theta_j = (2j-1) pi/(4N): excludes tip and root (Sclavounos/Bird). Default.
+  kMulthopp, ///< theta_j = j pi/(2N): Multhopp-like, includes the root (theta_N = pi/2).
+};
+
+std::vector<double> CollocationTheta(int terms, Collocation scheme);
+
+/// A half wing y in [0, L] on a reflection plane at y = 0.
+struct Planform {
+  double semispan = 0.0;                             ///< L [m]
+  std::function<SectionGeometry(double y)> section;  ///< b [m], a, c at station y
+};
+
+struct SpanwiseOptions {
+  int terms = 7;
+  WakeKernel kernel = WakeKernel::kOscillatingTrailing;
+  int quadrature_points = 64;
+  Collocation collocation = Collocation::kMidpoint;
+};
+
+/// The collocation system at one reference reduced frequency k = omega b_ref/u:
+///   sum_n [phi_n(y_j) + G_j D_n(y_j)] gamma_n = G_j Q_j/u,  G_j = 2 pi b_j g(k_loc,j).
+class SpanwiseSolver {
+ public:
+  static StatusOr<SpanwiseSolver> Create(const Planform& planform, double b_ref, double k,
+                                         const SpanwiseOptions& options);
+
+  const std::vector<double>& theta() const { return theta_; }
+  const std::vector<double>& y() const { return y_; }
+  const std::vector<SectionGeometry>& sections() const { return sections_; }
+  /// Induced downwash per unit gamma at the collocation stations, N x N.
+  const Eigen::MatrixXcd& downwash() const { return D_; }
+  double nu() const { return nu_; }
+
+  /// gamma (N x R, [m]) for R right-hand sides; upwash(j, r) = Q/u at station j.
+  Eigen::MatrixXcd Solve(const Eigen::MatrixXcd& upwash) const;
+  /// Convenience: gamma for an upwash function Q/u(y).
+  Eigen::VectorXcd Solve(const std::function<cd(double y, const SectionGeometry&)>& upwash) const;
+
+ private:
+  std::vector<double> theta_, y_;
+  std::vector<SectionGeometry> sections_;
+  Eigen::MatrixXcd D_;
+  Eigen::VectorXcd G_;
+  Eigen::PartialPivLU<Eigen::MatrixXcd> lu_;
+  double nu_ = 0.0;
+};
+
+/// Gamma/u = sum_n gamma_n phi_n at theta.
+cd CirculationAt(const Eigen::VectorXcd& gamma, double theta);
+
+/// Lift of the whole (two-sided) wing per dynamic pressure and per unit Q/u scale,
+/// circulatory part only: L/q = 2 * int_0^L 2 (C/g)(k_loc) Gamma/u dy [m^2]. For k = 0 it is
+/// 4 int Gamma/u dy = pi L gamma_1 (only phi_1 carries lift).
+cd CirculatoryLift(const Planform& planform, double b_ref, double k, const Eigen::VectorXcd& gamma,
+                   int points = 200);
+
+}  // namespace aeromu::aero::lifting_line
