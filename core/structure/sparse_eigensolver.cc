@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include <Eigen/Eigenvalues>
@@ -51,6 +52,7 @@ class CholmodShiftInvert {
     common_.nmethods = 1;                       // one AMD ordering: deterministic and cheap
     common_.method[0].ordering = CHOLMOD_AMD;
     common_.postorder = 1;
+    common_.final_ll = 1;  // LL' (not LDL'): a non-positive pivot is reported as NOT_POSDEF
   }
   ~CholmodShiftInvert() {
     if (x_ != nullptr) cholmod_free_dense(&x_, &common_);
@@ -157,10 +159,15 @@ StatusOr<EigenPairs> SolveLowestSparse(const SpMat& K, const SpMat& M, const Eig
   Spectra::SymGEigsShiftSolver<CholmodShiftInvert, Spectra::SparseSymMatProd<double>, Spectra::GEigsMode::ShiftInvert>
       solver(op, m_op, nev, ncv, options.shift);
   AEROMU_RETURN_IF_ERROR(op.status());
-  solver.init();
-  // Largest |nu| = 1/(lambda - sigma) are the lambda nearest sigma; sort by ascending lambda.
-  const auto nconv = solver.compute(Spectra::SortRule::LargestMagn, options.max_restarts, options.tolerance,
-                                    Spectra::SortRule::SmallestAlge);
+  Eigen::Index nconv = 0;
+  try {  // Spectra reports some numerical breakdowns by throwing: keep them inside.
+    solver.init();
+    // Largest |nu| = 1/(lambda - sigma) are the lambda nearest sigma; sort by ascending lambda.
+    nconv = solver.compute(Spectra::SortRule::LargestMagn, options.max_restarts, options.tolerance,
+                           Spectra::SortRule::SmallestAlge);
+  } catch (const std::exception& e) {
+    return NumericalIssue(std::string("shift-invert Lanczos failed: ") + e.what());
+  }
   AEROMU_RETURN_IF_ERROR(op.status());
   if (solver.info() != Spectra::CompInfo::Successful || nconv < nev) {
     return NotConverged("shift-invert Lanczos converged " + std::to_string(nconv) + " of " + std::to_string(nev) +
