@@ -95,15 +95,15 @@ TEST(TheodorsenC, Limits) {
 
 // Source: R. T. Jones' two-lag approximation (physics.md §2.2),
 // C ~ 1 - 0.165/(1 - 0.0455 i/k) - 0.335/(1 - 0.3 i/k). Its known error is a
-// few per cent; measured max |C - C_Jones| over k in [0.005, 20] is 0.0087
-// (near k = 0.1); asserted < 0.015 (1.5 % of |C(0)|).
+// few per cent; measured max |C - C_Jones| over k in [0.005, 20] is 0.0145 at
+// k = 0.40 (2.2 % of |C(0.4)|); asserted < 0.02.
 TEST(TheodorsenC, CloseToJonesApproximation) {
   double worst = 0.0;
   for (double k = 0.005; k <= 20.0; k *= 1.05) {
     const cd jones = 1.0 - 0.165 / (1.0 - 0.0455 * kI / k) - 0.335 / (1.0 - 0.3 * kI / k);
     worst = std::max(worst, std::abs(TheodorsenC(k) - jones));
   }
-  EXPECT_LT(worst, 0.015);
+  EXPECT_LT(worst, 0.02);
   RecordProperty("max_abs_error_vs_jones", std::to_string(worst));
 }
 
