@@ -13,7 +13,7 @@ if(AEROMU_BUILD_TESTS)
   set(_env_script "${CMAKE_CURRENT_BINARY_DIR}/idl_test_environment.cmake")
   file(WRITE "${_env_script}"
     "foreach(_list idl_values_test_TESTS idl_config_test_TESTS idl_wire_test_TESTS)\n"
-    "  if(${_list})\n"
+    "  if(\${_list})\n"
     "    set_tests_properties(\${\${_list}} PROPERTIES ENVIRONMENT \"CYCLONEDDS_URI=${AEROMU_TEST_DDS_URI}\")\n"
     "  endif()\n"
     "endforeach()\n")

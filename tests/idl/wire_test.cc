@@ -83,6 +83,13 @@ bool SameBits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
+TEST(WireParticipant, CtestSetsLoopbackUri) {
+  // tests/idl/CMakeLists.txt sets CYCLONEDDS_URI for every case; run by hand, export it too.
+  const char* env = std::getenv("CYCLONEDDS_URI");
+  ASSERT_NE(env, nullptr) << "CYCLONEDDS_URI is not set";
+  EXPECT_EQ(std::string(env), "file://" + TestDataConfig());
+}
+
 TEST(WireParticipant, RefusesToStartWithoutConfig) {
   ScopedEnv env("CYCLONEDDS_URI");
   ::unsetenv("CYCLONEDDS_URI");
