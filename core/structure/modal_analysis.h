@@ -24,7 +24,9 @@ struct ModalOptions {
 };
 
 /// Assembles the beam FE model of `wing`, solves for the lowest modes and builds
-/// the modal model. Fails with kInvalidArgument (wing.Validate()), kNumericalIssue
+/// the modal model. Mode signs are fixed deterministically: of the tip deflection
+/// w_tip and the tip twist as a length, (c_tip / 2) theta_tip, the larger in
+/// magnitude is positive (bending modes tip up, torsion modes tip nose up). Fails with kInvalidArgument (wing.Validate()), kNumericalIssue
 /// (K or M not positive definite), kNotConverged.
 StatusOr<ModalModel> ComputeModalModel(const WingStructure& wing, const ModalOptions& options = {});
 

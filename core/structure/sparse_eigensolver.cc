@@ -37,6 +37,35 @@ cholmod_sparse ViewLower(SpMat& lower) {
   return a;
 }
 
+// The one place where CHOLMOD outcomes become a Status. `ok` is the call's
+// own return (non-null factor, TRUE from solve2); a not-positive-definite
+// factorisation (Common->status NOT_POSDEF, or L->minor < n) is kNumericalIssue
+// with the failing pivot, any other CHOLMOD error kNumericalIssue with its code.
+Status CholmodStatus(bool ok, const cholmod_common& common, const cholmod_factor* factor, const std::string& step) {
+  if (ok && factor != nullptr && (common.status == CHOLMOD_NOT_POSDEF || factor->minor < factor->n)) {
+    return NumericalIssue(step + ": matrix is not positive definite (CHOLMOD: pivot " +
+                          std::to_string(factor->minor) + " of " + std::to_string(factor->n) + ")");
+  }
+  if (!ok || common.status < CHOLMOD_OK) {
+    return NumericalIssue(step + ": CHOLMOD error (status " + std::to_string(common.status) + ")");
+  }
+  return Status::Ok();
+}
+
+// The one place where Spectra outcomes become a Status: a thrown breakdown is
+// kNumericalIssue, running out of restarts kNotConverged.
+Status SpectraStatus(Spectra::CompInfo info, Eigen::Index nconv, int nev, Eigen::Index restarts,
+                     const char* exception_what) {
+  if (exception_what != nullptr) {
+    return NumericalIssue(std::string("shift-invert Lanczos failed: ") + exception_what);
+  }
+  if (info != Spectra::CompInfo::Successful || nconv < nev) {
+    return NotConverged("shift-invert Lanczos converged " + std::to_string(nconv) + " of " + std::to_string(nev) +
+                        " eigenpairs in " + std::to_string(restarts) + " restarts");
+  }
+  return Status::Ok();
+}
+
 // The operator y = (K - sigma M)^{-1} x that Spectra's shift-invert mode asks
 // for (Spectra::SymShiftInvert interface: Scalar, rows, cols, set_shift,
 // perform_op). It owns its cholmod_common: no global CHOLMOD state.
@@ -79,14 +108,9 @@ class CholmodShiftInvert {
     if (factor_ != nullptr) cholmod_free_factor(&factor_, &common_);
     cholmod_sparse view = ViewLower(lower);
     factor_ = cholmod_analyze(&view, &common_);
-    if (factor_ == nullptr) return CholmodFailure("analyse " + what);
-    cholmod_factorize(&view, factor_, &common_);
-    if (common_.status == CHOLMOD_NOT_POSDEF || factor_->minor < factor_->n) {
-      return NumericalIssue(what + " is not positive definite (CHOLMOD: pivot " +
-                            std::to_string(factor_->minor) + " of " + std::to_string(factor_->n) + ")");
-    }
-    if (common_.status < CHOLMOD_OK) return CholmodFailure("factorise " + what);
-    return Status::Ok();
+    AEROMU_RETURN_IF_ERROR(CholmodStatus(factor_ != nullptr, common_, nullptr, "analyse " + what));
+    const bool ok = cholmod_factorize(&view, factor_, &common_);
+    return CholmodStatus(ok, common_, factor_, "factorise " + what);
   }
 
   void perform_op(const double* x_in, double* y_out) const {
@@ -101,7 +125,7 @@ class CholmodShiftInvert {
       // Spectra has no error channel here; return NaN so its iteration fails
       // and record why for the caller.
       std::fill(y_out, y_out + rows(), std::numeric_limits<double>::quiet_NaN());
-      if (status_.ok()) status_ = CholmodFailure("solve");
+      if (status_.ok()) status_ = CholmodStatus(false, common_, nullptr, "solve with K - sigma M");
       return;
     }
     const double* x = static_cast<const double*>(x_->x);
@@ -109,10 +133,6 @@ class CholmodShiftInvert {
   }
 
  private:
-  Status CholmodFailure(const std::string& what) const {
-    return NumericalIssue("CHOLMOD failed to " + what + " (status " + std::to_string(common_.status) + ")");
-  }
-
   const SpMat& K_;
   const SpMat& M_;
   mutable cholmod_common common_{};
@@ -160,19 +180,18 @@ StatusOr<EigenPairs> SolveLowestSparse(const SpMat& K, const SpMat& M, const Eig
       solver(op, m_op, nev, ncv, options.shift);
   AEROMU_RETURN_IF_ERROR(op.status());
   Eigen::Index nconv = 0;
+  std::string exception_what;
   try {  // Spectra reports some numerical breakdowns by throwing: keep them inside.
     solver.init();
     // Largest |nu| = 1/(lambda - sigma) are the lambda nearest sigma; sort by ascending lambda.
     nconv = solver.compute(Spectra::SortRule::LargestMagn, options.max_restarts, options.tolerance,
                            Spectra::SortRule::SmallestAlge);
   } catch (const std::exception& e) {
-    return NumericalIssue(std::string("shift-invert Lanczos failed: ") + e.what());
+    exception_what = e.what();
   }
   AEROMU_RETURN_IF_ERROR(op.status());
-  if (solver.info() != Spectra::CompInfo::Successful || nconv < nev) {
-    return NotConverged("shift-invert Lanczos converged " + std::to_string(nconv) + " of " + std::to_string(nev) +
-                        " eigenpairs in " + std::to_string(solver.num_iterations()) + " restarts");
-  }
+  AEROMU_RETURN_IF_ERROR(SpectraStatus(solver.info(), nconv, nev, solver.num_iterations(),
+                                       exception_what.empty() ? nullptr : exception_what.c_str()));
   EigenPairs out{solver.eigenvalues(), solver.eigenvectors(nev)};
   if (!out.lambda.allFinite() || !out.vectors.allFinite()) return NumericalIssue("non-finite eigenpairs");
   MassNormalise(M, out.vectors);
