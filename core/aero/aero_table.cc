@@ -7,14 +7,6 @@
 #include "core/aero/lifting_line.h"
 #include "core/aero/strip_theory.h"
 
-// The lifting line (lifting_line.cc) is written in parallel; until it is in the
-// tree the lifting-line branch reports kFailedPrecondition instead of failing to link.
-#if __has_include("core/aero/lifting_line.cc")
-#define AEROMU_HAVE_LIFTING_LINE 1
-#else
-#define AEROMU_HAVE_LIFTING_LINE 0
-#endif
-
 namespace aeromu::aero {
 namespace {
 
@@ -154,7 +146,6 @@ StatusOr<AeroTable> AeroTable::Build(const structure::WingStructure& wing,
       impl->Y.row(i).tail(M) = g.a.transpose();
     }
   } else {
-#if AEROMU_HAVE_LIFTING_LINE
     LiftingLineOptions opt;
     opt.terms = settings.terms;
     opt.kernel = settings.kernel;
@@ -177,9 +168,6 @@ StatusOr<AeroTable> AeroTable::Build(const structure::WingStructure& wing,
       off += M;
       impl->Y.row(i).segment(off, M * N) = Eigen::Map<const Eigen::RowVectorXcd>(d.V.data(), M * N);
     }
-#else
-    return FailedPrecondition("aero table: the lifting line is not built into this binary yet");
-#endif
   }
   impl->Y2 = SplineSecondDerivatives(impl->Y, impl->h);
   return AeroTable(std::move(impl));
