@@ -21,9 +21,13 @@ StatusOr<FrfResult> ComputeFrf(const AeroelasticSystem& system,
   out.speed_m_s = speed_m_s;
   out.frequency_hz = frequency_hz;
   out.g.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(frequency_hz.size()));
-  for (int r : rows) out.sensor_names.push_back(r < static_cast<int>(system.sensor_names.size())
-                                                    ? system.sensor_names[r]
-                                                    : "y" + std::to_string(r + 1));
+  for (int r : rows) {
+    // Unnamed sensors are y1, y2, ... as in the paper's Eq. (2).
+    std::string name = std::to_string(r + 1);
+    name.insert(0, 1, 'y');
+    out.sensor_names.push_back(r < static_cast<int>(system.sensor_names.size()) ? system.sensor_names[r]
+                                                                               : name);
+  }
   Eigen::MatrixXd C(rows.size(), system.num_modes());
   for (std::size_t s = 0; s < rows.size(); ++s) C.row(s) = system.C.row(rows[s]);
 

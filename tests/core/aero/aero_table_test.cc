@@ -122,7 +122,9 @@ TEST(AeroTableStrip, InterpolationErrorVersusGridSize) {
       worst = std::max(worst, MaxAbs(table->Evaluate(ks[i])->A - direct[i]) / MaxAbs(direct[i]));
     std::printf("k_points = %d: max rel error A %.3e\n", n, worst);
     EXPECT_LT(worst, previous);
-    if (n >= 40) EXPECT_LT(worst, 1e-4);
+    if (n >= 40) {
+      EXPECT_LT(worst, 1e-4);
+    }
     previous = worst;
   }
 }
