@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(client)
+add_subdirectory(server)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/idl/CMakeLists.txt)
   add_subdirectory(idl)
 endif()

@@ -1,0 +1,26 @@
+// Splitting a sweep into independent chunks (for the worker pool and for several
+// servers) and merging the chunks' results back. Each chunk computes its points
+// exactly as the whole job would, so the merged result is bit-identical.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "server/jobs/job.h"
+
+namespace aeromu::jobs {
+
+/// True for kinds whose points are independent: frf (per frequency), murs (per
+/// speed). modes, flutter (p-k tracking needs the whole speed sweep), muval and
+/// robust run as one chunk.
+bool IsSplittable(JobKind kind);
+
+/// At most `max_chunks` sub-requests covering the request's points in order,
+/// contiguous and as even as possible; one chunk (the request itself) when the
+/// kind is not splittable or has fewer points than chunks.
+std::vector<JobRequest> SplitJob(const JobRequest& request, int max_chunks);
+
+/// Merges the JSON results of SplitJob's chunks, given in chunk order.
+StatusOr<std::string> MergeResults(const JobRequest& request, const std::vector<std::string>& chunk_json);
+
+}  // namespace aeromu::jobs
