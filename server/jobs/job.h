@@ -36,6 +36,11 @@ struct JobRequest {
   std::vector<std::string> sensors;       ///< empty = all
   double alpha = 1.0;                     ///< Uncertainty norm alpha (muval, robust, murs).
   std::vector<MeasuredPoint> measured;    ///< muval
+  // Fields the wire request carries (server/convert.h maps them; additive).
+  std::string model_hash;                  ///< Client's content hash of model_toml; "" = not given.
+  std::vector<std::string> uncertain_coefficients;  ///< Empty = paper default; {"all"} = every one.
+  /// "" = paper default | "repeated-complex" | "repeated-real" | "full-complex".
+  std::string uncertainty_structure;
 };
 
 struct JobResult {
