@@ -6,6 +6,12 @@ foreach(_b ${_benches})
   get_filename_component(_name ${_b} NAME_WE)
   add_executable(${_name} ${_b})
   target_link_libraries(${_name} PRIVATE
-    aeromu::aero aeromu::structure aeromu::common benchmark::benchmark benchmark::benchmark_main)
+    aeromu::aeroelastic aeromu::io aeromu::aero aeromu::structure aeromu::common
+    benchmark::benchmark benchmark::benchmark_main)
+  foreach(_opt aeromu_mu aeromu_robust aeromu_client aeromu_jobs)
+    if(TARGET ${_opt})
+      target_link_libraries(${_name} PRIVATE ${_opt})
+    endif()
+  endforeach()
   target_compile_definitions(${_name} PRIVATE AEROMU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
