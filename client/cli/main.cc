@@ -1,20 +1,26 @@
 // aeromu: command-line client (shared/contracts/cli.md). Every command builds a
-// JobRequest; without a configured server it runs in the embedded local server
-// (the same job code a DDS server runs), so results do not depend on the mode.
-#include <cstdio>
+// jobs::JobRequest and runs it through the client library (client/client.h):
+// without a configured server in the embedded local server (the server's job
+// code in this process), with --server/--dds-config/CYCLONEDDS_URI on the live
+// DDS servers. Results do not depend on the mode.
+//
+// Adding a subcommand = one entry in Commands(): its options and how they fill
+// the JobRequest.
+#include <chrono>
+#include <cstdlib>
+#include <functional>
 #include <iostream>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "client/cli/progress_bar.h"
 #include "client/cli/ranges.h"
 #include "client/cli/tables.h"
-#include "core/aero/aero_table_cache.h"
+#include "client/client.h"
 #include "core/io/model_file.h"
-#include "server/jobs/run_job.h"
 
 namespace {
 
@@ -38,9 +44,127 @@ struct Args {
   std::string theory;
   double alpha = 1.0;
   std::string data;
+  // Where the job runs.
   std::string server;
   std::string dds_config;
+  uint32_t domain = 0;
+  double timeout_s = 120.0;
+  int chunks = 0;
 };
+
+struct Command {
+  const char* name;
+  const char* help;
+  JobKind kind;
+  std::function<void(CLI::App*, Args&)> add_options;  // beyond the common ones
+  std::function<Status(const Args&, JobRequest*)> fill;
+};
+
+aeromu::StatusOr<std::vector<double>> Range(const std::string& text, const char* flag, size_t max) {
+  return aeromu::cli::ParseRange(text, flag, max);
+}
+
+const std::vector<Command>& Commands() {
+  static const std::vector<Command> kCommands = {
+      {"modes", "In-vacuum natural frequencies", JobKind::kModes, [](CLI::App*, Args&) {},
+       [](const Args&, JobRequest*) { return Status::Ok(); }},
+      {"frf", "Flap-to-sensor frequency responses y/delta [m/rad]", JobKind::kFrf,
+       [](CLI::App* sub, Args& a) {
+         sub->add_option("--speed", a.speed, "Airspeed [m/s]")->required();
+         sub->add_option("--freqs", a.freqs, "Frequencies [Hz], START:STOP:STEP")->required();
+         sub->add_option("--sensor", a.sensors, "Sensor name (repeatable; default all)");
+       },
+       [](const Args& a, JobRequest* r) {
+         r->speeds_m_s = {a.speed};
+         AEROMU_ASSIGN_OR_RETURN(r->frequencies_hz, Range(a.freqs, "--freqs", aeromu::jobs::kMaxFrequencies));
+         return Status::Ok();
+       }},
+      {"flutter", "p-k root loci and flutter crossings", JobKind::kFlutter,
+       [](CLI::App* sub, Args& a) {
+         sub->add_option("--speeds", a.speeds, "Airspeeds [m/s], START:STOP:STEP")->required();
+       },
+       [](const Args& a, JobRequest* r) {
+         AEROMU_ASSIGN_OR_RETURN(r->speeds_m_s, Range(a.speeds, "--speeds", aeromu::jobs::kMaxSpeeds));
+         return Status::Ok();
+       }},
+  };
+  return kCommands;
+}
+
+void AddCommonOptions(CLI::App* sub, Args& a) {
+  sub->add_option("model", a.model, "Wing model file (TOML)")->required();
+  sub->add_flag("--json", a.json, "Print the result as JSON");
+  sub->add_option("--theory", a.theory, "Aerodynamic theory: strip | lifting-line");
+  sub->add_option("--server", a.server, "auto | SERVER-ID: run on the live DDS servers (default: embedded)");
+  sub->add_option("--dds-config", a.dds_config, "Cyclone DDS XML configuration file (default: CYCLONEDDS_URI)");
+  sub->add_option("--domain", a.domain, "DDS domain id of the servers")->check(CLI::Range(0, 230));
+  sub->add_option("--timeout", a.timeout_s, "Give up after this many seconds [s]")->check(CLI::PositiveNumber);
+  sub->add_option("--chunks", a.chunks, "Split a sweep into at most N chunks (0 = automatic)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+// Embedded unless a server, a DDS configuration or CYCLONEDDS_URI is given.
+aeromu::client::ClientOptions ClientOptionsFor(const Args& a) {
+  aeromu::client::ClientOptions o;
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  o.embedded = a.server.empty() && a.dds_config.empty() && (uri == nullptr || *uri == '\0');
+  o.dds_config = a.dds_config;
+  o.domain = a.domain;
+  return o;
+}
+
+int Run(const Command& cmd, const Args& a) {
+  JobRequest req;
+  req.kind = cmd.kind;
+  auto text = aeromu::io::ReadTextFile(a.model);
+  if (!text.ok()) return Fail(text.status());
+  req.model_toml = *text;
+  req.model_source = a.model;
+  if (!a.theory.empty()) req.theory = a.theory;
+  req.sensors = a.sensors;
+  req.alpha = a.alpha;
+  if (Status s = cmd.fill(a, &req); !s.ok()) return Fail(s);
+
+  auto client = aeromu::client::Client::Create(ClientOptionsFor(a));
+  if (!client.ok()) {
+    const Status& s = client.status();
+    return Fail(Status(s.code(), (a.dds_config.empty() ? std::string() : "--dds-config " + a.dds_config + ": ") +
+                                     s.message()));
+  }
+  aeromu::cli::ProgressBar bar(true);
+  aeromu::client::SubmitOptions so;
+  so.target = a.server.empty() ? aeromu::client::kAutoTarget : a.server;
+  so.timeout = std::chrono::milliseconds(static_cast<int64_t>(a.timeout_s * 1000.0));
+  so.max_chunks = a.chunks;
+  so.on_progress = [&bar](const aeromu::client::Progress& p) { bar.Update(p); };
+  auto handle = client->Submit(req, so);
+  if (!handle.ok()) return Fail(handle.status());
+  // Wait in slices so the bar's clock ticks; the job's own timeout bounds this.
+  aeromu::StatusOr<std::string> result = Status(StatusCode::kInternal, "unset");
+  for (;;) {
+    result = handle->Wait(std::chrono::steady_clock::now() + std::chrono::milliseconds(200));
+    if (result.ok()) break;
+    if (handle->done()) {
+      result = handle->Wait();  // the job's own status, not the slice's
+      break;
+    }
+    bar.Tick();
+  }
+  bar.Clear();
+  if (!result.ok()) {
+    Status s = result.status();
+    if (s.code() == StatusCode::kDeadlineExceeded && !client->embedded())
+      s = Status(s.code(), s.message() + " (--server " + so.target + ", --timeout " +
+                               std::to_string(static_cast<int>(a.timeout_s)) + " s)");
+    return Fail(s);
+  }
+  if (a.json) {
+    std::cout << *result << std::endl;
+  } else {
+    aeromu::cli::PrintTable(req.kind, nlohmann::json::parse(*result), std::cout);
+  }
+  return 0;
+}
 
 }  // namespace
 
@@ -48,64 +172,19 @@ int main(int argc, char** argv) {
   CLI::App app{"aeromu: robust aeroelastic stability analysis of slender wings"};
   app.require_subcommand(1);
   Args a;
-  auto common = [&](CLI::App* sub) {
-    sub->add_option("model", a.model, "Wing model file (TOML)")->required();
-    sub->add_flag("--json", a.json, "Print the result as JSON");
-    sub->add_option("--theory", a.theory, "Aerodynamic theory: strip | lifting-line");
-    sub->add_option("--server", a.server, "auto | SERVER-ID: run on DDS servers");
-    sub->add_option("--dds-config", a.dds_config, "Cyclone DDS XML configuration file");
-  };
-  CLI::App* modes = app.add_subcommand("modes", "In-vacuum natural frequencies");
-  common(modes);
-  CLI::App* frf = app.add_subcommand("frf", "Flap-to-sensor frequency responses y/delta [m/rad]");
-  common(frf);
-  frf->add_option("--speed", a.speed, "Airspeed [m/s]")->required();
-  frf->add_option("--freqs", a.freqs, "Frequencies [Hz], START:STOP:STEP")->required();
-  frf->add_option("--sensor", a.sensors, "Sensor name (repeatable; default all)");
-  CLI::App* flutter = app.add_subcommand("flutter", "p-k root loci and flutter crossings");
-  common(flutter);
-  flutter->add_option("--speeds", a.speeds, "Airspeeds [m/s], START:STOP:STEP")->required();
-
+  std::vector<std::pair<CLI::App*, const Command*>> subs;
+  for (const Command& c : Commands()) {
+    CLI::App* sub = app.add_subcommand(c.name, c.help);
+    AddCommonOptions(sub, a);
+    c.add_options(sub, a);
+    subs.emplace_back(sub, &c);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-
-  if (!a.server.empty() || !a.dds_config.empty())
-    return Fail(Status(StatusCode::kUnavailable,
-                       "--server/--dds-config: the DDS service is not part of this build yet; "
-                       "run without them to use the embedded local server"));
-
-  JobRequest req;
-  auto text = aeromu::io::ReadTextFile(a.model);
-  if (!text.ok()) return Fail(text.status());
-  req.model_toml = *text;
-  req.model_source = a.model;
-  if (!a.theory.empty()) req.theory = a.theory;
-  req.sensors = a.sensors;
-  if (modes->parsed()) {
-    req.kind = JobKind::kModes;
-  } else if (frf->parsed()) {
-    req.kind = JobKind::kFrf;
-    req.speeds_m_s = {a.speed};
-    auto f = aeromu::cli::ParseRange(a.freqs, "--freqs", aeromu::jobs::kMaxFrequencies);
-    if (!f.ok()) return Fail(f.status());
-    req.frequencies_hz = *f;
-  } else if (flutter->parsed()) {
-    req.kind = JobKind::kFlutter;
-    auto s = aeromu::cli::ParseRange(a.speeds, "--speeds", aeromu::jobs::kMaxSpeeds);
-    if (!s.ok()) return Fail(s.status());
-    req.speeds_m_s = *s;
-  }
-
-  aeromu::aero::AeroTableCache cache;
-  const aeromu::jobs::JobResult result = aeromu::jobs::RunJob(req, &cache);
-  if (!result.status.ok()) return Fail(result.status);
-  if (a.json) {
-    std::cout << result.json << std::endl;
-  } else {
-    aeromu::cli::PrintTable(req.kind, nlohmann::json::parse(result.json), std::cout);
-  }
-  return 0;
+  for (const auto& [sub, cmd] : subs)
+    if (sub->parsed()) return Run(*cmd, a);
+  return Fail(Status(StatusCode::kInvalidArgument, "no command given"));
 }

@@ -1,0 +1,34 @@
+// A one-line progress bar on stderr, drawn only when stderr is a terminal and
+// only once a job has run for a while (short jobs print nothing).
+#pragma once
+
+#include <chrono>
+#include <mutex>
+
+#include "client/client.h"
+
+namespace aeromu::cli {
+
+class ProgressBar {
+ public:
+  /// Enabled iff stderr is a TTY and `enabled`.
+  explicit ProgressBar(bool enabled, std::chrono::milliseconds delay = std::chrono::milliseconds(500));
+  ~ProgressBar();  ///< Clears the line.
+  /// Records progress (any thread) and redraws at most 10 times a second.
+  void Update(const client::Progress& progress);
+  /// Redraws with the last progress (elapsed time ticks even without updates).
+  void Tick();
+  void Clear();
+
+ private:
+  void DrawLocked(bool force);
+  const bool enabled_;
+  const std::chrono::milliseconds delay_;
+  const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::mutex mu_;
+  client::Progress last_;                              // Guarded by mu_.
+  std::chrono::steady_clock::time_point drawn_at_{};   // Guarded by mu_.
+  bool visible_ = false;                               // Guarded by mu_.
+};
+
+}  // namespace aeromu::cli

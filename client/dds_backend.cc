@@ -1,0 +1,558 @@
+// The DDS client (docs/wire.md, docs/client.md): one thread waits on a waitset
+// over the ServerStatus, JobResult and JobProgress readers plus a guard
+// condition, and does every write. Jobs are split with jobs::SplitJob, each
+// chunk is its own request instance addressed to one live server, and a chunk
+// whose server is lost is rewritten (same instance) with another target_server.
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "client/internal.h"
+#include "client/request_codec.h"
+#include "idl/wire/wire.h"
+#include "server/jobs/chunking.h"
+
+namespace aeromu::client::internal {
+namespace {
+
+// A server seen alive this long counts as able to reply even if its result
+// writer has not been matched to our reader yet (a server that creates its
+// per-client writers lazily, dds.md P5).
+constexpr auto kReplyPathGrace = std::chrono::milliseconds(1500);
+constexpr auto kWaitSlice = std::chrono::milliseconds(100);
+constexpr size_t kMaxRetired = 4096;
+
+enum Token : intptr_t { kGuardToken = 1, kStatusToken, kResultToken, kProgressToken };
+
+uint64_t Points(const jobs::JobRequest& r) {
+  switch (r.kind) {
+    case jobs::JobKind::kFrf: return r.frequencies_hz.size();
+    case jobs::JobKind::kMurs: return r.speeds_m_s.size() * std::max<size_t>(r.frequencies_hz.size(), 1);
+    default: return 1;
+  }
+}
+
+struct ServerEntry {
+  ServerInfo info;
+  bool alive = false;
+  Clock::time_point alive_since;
+  dds_instance_handle_t publication = 0;  // the status writer (for its participant)
+  bool have_participant = false;
+  dds_guid_t participant{};
+};
+
+struct Chunk {
+  uint32_t index = 0;
+  wire::JobRequestValue request;  // header.target_server = current server
+  std::string server;             // "" = not assigned
+  Clock::time_point not_before;   // retry back-off after a refusal
+  uint32_t attempts = 0;
+  std::set<std::string> refused;  // servers that answered UNAVAILABLE
+  bool done = false;
+  uint64_t points_done = 0;
+  uint64_t points_total = 0;
+  std::string json;
+};
+
+struct Sweep {
+  std::shared_ptr<SweepState> state;
+  jobs::JobRequest request;
+  std::string target;  // kAutoTarget or a server id
+  int max_chunks = 0;
+  bool split = false;
+  std::vector<Chunk> chunks;
+  uint32_t done_count = 0;
+};
+
+struct Incoming {
+  std::shared_ptr<SweepState> state;
+  jobs::JobRequest request;
+  SubmitOptions options;
+};
+
+bool SameGuid(const dds_guid_t& a, const dds_guid_t& b) { return std::memcmp(a.v, b.v, sizeof(a.v)) == 0; }
+
+class DdsBackend final : public Backend {
+ public:
+  struct Entities {
+    wire::Participant participant;
+    wire::Topic<wire::JobRequestValue> request_topic;
+    wire::Topic<wire::JobResultValue> result_topic;
+    wire::Topic<wire::JobProgressValue> progress_topic;
+    wire::Topic<wire::ServerStatusValue> status_topic;
+    wire::Subscriber subscriber;
+    wire::Writer<wire::JobRequestValue> requests;
+    wire::Reader<wire::JobResultValue> results;
+    wire::Reader<wire::JobProgressValue> progress;
+    wire::Reader<wire::ServerStatusValue> status;
+    wire::ReadCondition results_cond;
+    wire::ReadCondition progress_cond;
+    wire::ReadCondition status_cond;
+    wire::GuardCondition guard;
+    wire::WaitSet waitset;
+  };
+
+  static StatusOr<std::unique_ptr<Backend>> Create(const ClientOptions& o) {
+    using namespace wire;
+    AEROMU_ASSIGN_OR_RETURN(Participant p, Participant::Create(static_cast<dds_domainid_t>(o.domain), o.dds_config));
+    AEROMU_ASSIGN_OR_RETURN(auto req_t, Topic<JobRequestValue>::Create(p));
+    AEROMU_ASSIGN_OR_RETURN(auto res_t, Topic<JobResultValue>::Create(p));
+    AEROMU_ASSIGN_OR_RETURN(auto prog_t, Topic<JobProgressValue>::Create(p));
+    AEROMU_ASSIGN_OR_RETURN(auto stat_t, Topic<ServerStatusValue>::Create(p));
+    AEROMU_ASSIGN_OR_RETURN(Subscriber sub, Subscriber::Create(p, PartitionQos(ClientPartition(o.client_id))));
+    AEROMU_ASSIGN_OR_RETURN(auto w, Writer<JobRequestValue>::Create(p, req_t, JobRequestWriterQos()));
+    AEROMU_ASSIGN_OR_RETURN(auto rr, Reader<JobResultValue>::Create(sub, res_t, JobResultQos()));
+    AEROMU_ASSIGN_OR_RETURN(auto pr, Reader<JobProgressValue>::Create(sub, prog_t, JobProgressQos()));
+    AEROMU_ASSIGN_OR_RETURN(auto sr, Reader<ServerStatusValue>::Create(p, stat_t, ServerStatusReaderQos()));
+    AEROMU_ASSIGN_OR_RETURN(auto rc, ReadCondition::Create(rr));
+    AEROMU_ASSIGN_OR_RETURN(auto pc, ReadCondition::Create(pr));
+    AEROMU_ASSIGN_OR_RETURN(auto sc, ReadCondition::Create(sr));
+    AEROMU_ASSIGN_OR_RETURN(auto g, GuardCondition::Create(p));
+    AEROMU_ASSIGN_OR_RETURN(auto ws, WaitSet::Create(p));
+    AEROMU_RETURN_IF_ERROR(ws.Attach(g, kGuardToken));
+    AEROMU_RETURN_IF_ERROR(ws.Attach(sc, kStatusToken));
+    AEROMU_RETURN_IF_ERROR(ws.Attach(rc, kResultToken));
+    AEROMU_RETURN_IF_ERROR(ws.Attach(pc, kProgressToken));
+    auto e = std::unique_ptr<Entities>(new Entities{std::move(p), std::move(req_t), std::move(res_t),
+                                                    std::move(prog_t), std::move(stat_t), std::move(sub),
+                                                    std::move(w), std::move(rr), std::move(pr), std::move(sr),
+                                                    std::move(rc), std::move(pc), std::move(sc), std::move(g),
+                                                    std::move(ws)});
+    return std::unique_ptr<Backend>(new DdsBackend(o, std::move(e)));
+  }
+
+  ~DdsBackend() override {
+    notifier_->Clear();
+    stop_ = true;
+    (void)e_->guard.Trigger();
+    thread_.join();
+  }
+
+  StatusOr<std::shared_ptr<SweepState>> Submit(const jobs::JobRequest& request,
+                                               const SubmitOptions& options) override {
+    // Catch what cannot be sent at all now (bad theory name, ...); bounds are
+    // checked per chunk when it is written.
+    AEROMU_ASSIGN_OR_RETURN(wire::JobRequestValue probe, ToWireRequest(request));
+    (void)probe;
+    auto state = std::make_shared<SweepState>();
+    state->sweep_id = ++next_job_id_;
+    state->deadline = Clock::now() + options.timeout;
+    state->on_progress = options.on_progress;
+    state->notifier = notifier_;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      incoming_.push_back(Incoming{state, request, options});
+    }
+    (void)e_->guard.Trigger();
+    return state;
+  }
+
+  std::vector<ServerInfo> LiveServers() const override {
+    std::lock_guard<std::mutex> lock(board_mu_);
+    std::vector<ServerInfo> out;
+    for (const auto& [id, s] : board_)
+      if (s.alive) out.push_back(s.info);
+    return out;
+  }
+  const std::string& client_id() const override { return client_id_; }
+  bool embedded() const override { return false; }
+
+ private:
+  DdsBackend(const ClientOptions& o, std::unique_ptr<Entities> e)
+      : client_id_(o.client_id), settle_(o.discovery_settle), e_(std::move(e)) {
+    notifier_ = std::make_shared<Notifier>();
+    wire::GuardCondition* g = &e_->guard;
+    notifier_->wake = [g] { (void)g->Trigger(); };
+    thread_ = std::thread([this] { Run(); });
+  }
+
+  // ---- the DDS thread ------------------------------------------------------------
+  void Run() {
+    while (!stop_) {
+      StatusOr<std::vector<intptr_t>> woke = e_->waitset.Wait(kWaitSlice);
+      if (!woke.ok()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      (void)e_->guard.TakeTriggered();
+      TakeStatus();
+      TakeResults();
+      TakeProgress();
+      Intake();
+      Schedule();
+    }
+    // Shutdown: the unfinished jobs are cancelled on the servers.
+    for (auto& [id, sweep] : sweeps_) {
+      DisposeOutstanding(sweep);
+      sweep.state->Finish(Cancelled("job " + std::to_string(id) + ": client destroyed"), "");
+    }
+    sweeps_.clear();
+  }
+
+  void Intake() {
+    std::vector<Incoming> in;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      in.swap(incoming_);
+    }
+    for (Incoming& i : in) {
+      Sweep s;
+      s.state = i.state;
+      s.request = std::move(i.request);
+      s.target = i.options.target;
+      s.max_chunks = i.options.max_chunks;
+      sweeps_.emplace(s.state->sweep_id, std::move(s));
+    }
+  }
+
+  void TakeStatus() {
+    for (int round = 0; round < 16; ++round) {
+      StatusOr<std::vector<wire::Sample<wire::ServerStatusValue>>> got = e_->status.Take(64);
+      if (!got.ok() || got->empty()) return;
+      std::lock_guard<std::mutex> lock(board_mu_);
+      for (const auto& s : *got) {
+        ServerEntry& entry = board_[s.value.server_id];
+        const bool alive = s.info.instance_state == DDS_IST_ALIVE;
+        if (s.valid()) {
+          entry.info = ServerInfo{s.value.server_id,   s.value.version,        s.value.state,
+                                  s.value.threads,     s.value.queue_length,   s.value.queue_capacity,
+                                  s.value.jobs_completed, s.value.uptime_s};
+          if (entry.publication != s.info.publication_handle) entry.have_participant = false;
+          entry.publication = s.info.publication_handle;
+        }
+        entry.info.server_id = s.value.server_id;
+        if (!alive) {
+          entry.alive = false;  // liveliness lost, disposed or unregistered: dead
+        } else if (s.valid()) {
+          if (!entry.alive) entry.alive_since = Clock::now();
+          entry.alive = true;
+        }
+        if (entry.alive && !entry.have_participant && entry.publication != 0) {
+          if (dds_builtintopic_endpoint_t* ep =
+                  dds_get_matched_publication_data(e_->status.handle(), entry.publication)) {
+            entry.participant = ep->participant_key;
+            entry.have_participant = true;
+            dds_builtintopic_free_endpoint(ep);
+          }
+        }
+      }
+    }
+  }
+
+  void TakeResults() {
+    for (int round = 0; round < 16; ++round) {
+      StatusOr<std::vector<wire::Sample<wire::JobResultValue>>> got = e_->results.Take(16);
+      if (!got.ok() || got->empty()) return;
+      for (auto& s : *got) {
+        if (!s.valid() || s.value.header.client_id != client_id_) continue;
+        OnResult(std::move(s.value));
+      }
+    }
+  }
+
+  void TakeProgress() {
+    for (int round = 0; round < 16; ++round) {
+      StatusOr<std::vector<wire::Sample<wire::JobProgressValue>>> got = e_->progress.Take(64);
+      if (!got.ok() || got->empty()) return;
+      for (const auto& s : *got) {
+        if (!s.valid() || s.value.header.client_id != client_id_) continue;
+        auto where = by_job_.find(s.value.header.job_id);
+        if (where == by_job_.end()) continue;
+        Sweep& sweep = sweeps_.at(where->second.first);
+        Chunk& c = sweep.chunks[where->second.second];
+        if (c.done || c.server != s.value.server_id) continue;
+        c.points_done = s.value.done;
+        if (s.value.total > 0) c.points_total = s.value.total;
+        PublishProgress(sweep);
+      }
+    }
+  }
+
+  void OnResult(wire::JobResultValue r) {
+    const uint64_t job_id = r.header.job_id;
+    auto where = by_job_.find(job_id);
+    if (where == by_job_.end()) {
+      // A result for a job that already ended (e.g. the late answer of a server
+      // thought dead): count it on its job and drop it.
+      auto retired = retired_.find(job_id);
+      if (retired != retired_.end()) {
+        std::lock_guard<std::mutex> lock(retired->second->mu);
+        ++retired->second->discarded;
+      }
+      return;
+    }
+    Sweep& sweep = sweeps_.at(where->second.first);
+    Chunk& c = sweep.chunks[where->second.second];
+    if (c.done || r.server_id != c.server) {
+      std::lock_guard<std::mutex> lock(sweep.state->mu);
+      ++sweep.state->discarded;  // a duplicate: never merged
+      return;
+    }
+    const Status st = r.ToStatus();
+    if (st.code() == StatusCode::kUnavailable ||
+        (st.code() == StatusCode::kCancelled && !sweep.state->cancel_requested)) {
+      // Busy, draining or shutting down: send the chunk to another server.
+      c.refused.insert(c.server);
+      c.server.clear();
+      c.not_before = Clock::now() + std::chrono::milliseconds(std::min<uint32_t>(50u << std::min(c.attempts, 5u), 1000));
+      return;
+    }
+    if (!st.ok()) {
+      FailSweep(sweep, st);
+      return;
+    }
+    c.done = true;
+    c.json = std::move(r.result_json);
+    c.points_done = c.points_total;
+    (void)e_->requests.Unregister(c.request);  // done: never replayed to a server
+    ++sweep.done_count;
+    {
+      std::lock_guard<std::mutex> lock(sweep.state->mu);
+      ChunkReport& rep = sweep.state->chunks[c.index];
+      rep.server_id = c.server;
+      rep.attempts = c.attempts;
+      rep.done = true;
+    }
+    PublishProgress(sweep);
+    if (sweep.done_count == sweep.chunks.size()) {
+      std::vector<std::string> parts;
+      parts.reserve(sweep.chunks.size());
+      for (Chunk& ch : sweep.chunks) parts.push_back(std::move(ch.json));
+      StatusOr<std::string> merged = jobs::MergeResults(sweep.request, parts);
+      Retire(sweep);
+      if (merged.ok()) sweep.state->Finish(Status::Ok(), std::move(merged).value());
+      else sweep.state->Finish(merged.status(), "");
+      const uint64_t id = sweep.state->sweep_id;
+      sweeps_.erase(id);
+    }
+  }
+
+  void PublishProgress(const Sweep& sweep) {
+    Progress p;
+    p.chunk_count = static_cast<uint32_t>(sweep.chunks.size());
+    p.chunks_done = sweep.done_count;
+    for (const Chunk& c : sweep.chunks) {
+      p.done += std::min(c.points_done, c.points_total);
+      p.total += c.points_total;
+    }
+    sweep.state->SetProgress(p);
+  }
+
+  // Moves a sweep's job ids from by_job_ to retired_, where late results are counted.
+  void Retire(Sweep& sweep) {
+    for (const Chunk& c : sweep.chunks) {
+      by_job_.erase(c.request.header.job_id);
+      if (retired_.size() >= kMaxRetired) retired_.erase(retired_.begin());
+      retired_[c.request.header.job_id] = sweep.state;
+    }
+  }
+
+  void DisposeOutstanding(Sweep& sweep) {
+    for (Chunk& c : sweep.chunks)
+      if (!c.done && c.attempts > 0) (void)e_->requests.Dispose(c.request);  // cancel on the server
+  }
+
+  // Ends a sweep with an error: its other chunks are cancelled on the servers.
+  // The caller must not use `sweep` afterwards.
+  void FailSweep(Sweep& sweep, const Status& status) {
+    DisposeOutstanding(sweep);
+    Retire(sweep);
+    sweep.state->Finish(status, "");
+    const uint64_t id = sweep.state->sweep_id;
+    sweeps_.erase(id);
+  }
+
+  // Servers a chunk of `sweep` may go to now, least loaded first.
+  std::vector<ServerInfo> Candidates(const std::string& target, size_t* seen_alive) {
+    std::vector<ServerInfo> out;
+    std::lock_guard<std::mutex> lock(board_mu_);
+    const Clock::time_point now = Clock::now();
+    size_t alive = 0;
+    std::vector<dds_guid_t> reply_participants = MatchedResultParticipants();
+    for (const auto& [id, s] : board_) {
+      if (!s.alive) continue;
+      ++alive;
+      if (target != kAutoTarget && id != target) continue;
+      if (s.info.state != wire::ServerState::kReady && s.info.state != wire::ServerState::kBusy) continue;
+      bool reply_path = now - s.alive_since >= kReplyPathGrace;
+      for (const dds_guid_t& g : reply_participants)
+        if (s.have_participant && SameGuid(g, s.participant)) reply_path = true;
+      if (reply_path) out.push_back(s.info);
+    }
+    if (seen_alive) *seen_alive = alive;
+    return out;
+  }
+
+  std::vector<dds_guid_t> MatchedResultParticipants() {
+    std::vector<dds_guid_t> out;
+    dds_instance_handle_t handles[64];
+    const dds_return_t n = dds_get_matched_publications(e_->results.handle(), handles, 64);
+    for (dds_return_t i = 0; i < std::min<dds_return_t>(n, 64); ++i) {
+      if (dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(e_->results.handle(), handles[i])) {
+        out.push_back(ep->participant_key);
+        dds_builtintopic_free_endpoint(ep);
+      }
+    }
+    return out;
+  }
+
+  bool ServerAlive(const std::string& id) {
+    std::lock_guard<std::mutex> lock(board_mu_);
+    auto it = board_.find(id);
+    return it != board_.end() && it->second.alive;
+  }
+
+  Clock::time_point FirstAliveSince() {
+    std::lock_guard<std::mutex> lock(board_mu_);
+    Clock::time_point first = Clock::time_point::max();
+    for (const auto& [id, s] : board_)
+      if (s.alive) first = std::min(first, s.alive_since);
+    return first;
+  }
+
+  void Schedule() {
+    const Clock::time_point now = Clock::now();
+    std::vector<uint64_t> ids;
+    for (const auto& [id, s] : sweeps_) ids.push_back(id);
+    for (uint64_t id : ids) {
+      Sweep& sweep = sweeps_.at(id);
+      SweepState& st = *sweep.state;
+      bool finished;
+      {
+        std::lock_guard<std::mutex> lock(st.mu);
+        finished = st.finished;
+      }
+      if (st.cancel_requested || finished) {
+        FailSweep(sweep, Cancelled("job " + std::to_string(id) + " cancelled"));
+        continue;
+      }
+      if (now >= st.deadline) {
+        std::string why;
+        if (!sweep.split)
+          why = sweep.target == kAutoTarget ? "no live aeromu server on DDS domain"
+                                            : "server '" + sweep.target + "' is not live";
+        else
+          why = std::to_string(sweep.done_count) + " of " + std::to_string(sweep.chunks.size()) + " chunks done";
+        FailSweep(sweep, Status(StatusCode::kDeadlineExceeded,
+                                "job " + std::to_string(id) + " timed out: " + why));
+        continue;
+      }
+      if (!Dispatch(sweep, now)) continue;  // sweep failed and was erased
+    }
+  }
+
+  // Splits (once) and sends every unassigned chunk; false if the sweep failed.
+  bool Dispatch(Sweep& sweep, Clock::time_point now) {
+    size_t alive = 0;
+    std::vector<ServerInfo> servers = Candidates(sweep.target, &alive);
+    if (!sweep.split) {
+      if (servers.empty()) return true;
+      if (sweep.target == kAutoTarget) {
+        // Discovery may still be bringing in servers: wait a little for the board
+        // to hold every matched status writer before choosing the chunk count.
+        const StatusOr<uint32_t> writers = e_->status.MatchedWriters();
+        if (writers.ok() && servers.size() < *writers && now - FirstAliveSince() < settle_) return true;
+      }
+      const int n = sweep.max_chunks > 0 ? sweep.max_chunks
+                                         : (sweep.target == kAutoTarget ? static_cast<int>(servers.size()) : 1);
+      const std::vector<jobs::JobRequest> parts = jobs::SplitJob(sweep.request, n);
+      const uint64_t sweep_id = sweep.state->sweep_id;
+      std::vector<ChunkReport> reports;
+      for (size_t c = 0; c < parts.size(); ++c) {
+        StatusOr<wire::JobRequestValue> v = ToWireRequest(parts[c]);
+        if (!v.ok()) {
+          FailSweep(sweep, v.status());
+          return false;
+        }
+        Chunk ch;
+        ch.index = static_cast<uint32_t>(c);
+        ch.request = std::move(v).value();
+        ch.request.header.client_id = client_id_;
+        ch.request.header.job_id = parts.size() == 1 ? sweep_id : ++next_job_id_;
+        ch.request.chunk = wire::ChunkInfoValue{sweep_id, ch.index, static_cast<uint32_t>(parts.size())};
+        ch.points_total = std::max<uint64_t>(Points(parts[c]), 1);
+        by_job_[ch.request.header.job_id] = {sweep_id, ch.index};
+        reports.push_back(ChunkReport{ch.index, ch.request.header.job_id, "", 0, false});
+        sweep.chunks.push_back(std::move(ch));
+      }
+      sweep.split = true;
+      {
+        std::lock_guard<std::mutex> lock(sweep.state->mu);
+        sweep.state->chunks = reports;
+      }
+      PublishProgress(sweep);
+    }
+    // Failover: chunks whose server lost liveliness (or left) are unassigned.
+    for (Chunk& c : sweep.chunks)
+      if (!c.done && !c.server.empty() && !ServerAlive(c.server)) c.server.clear();
+    if (servers.empty()) return true;
+    // In-flight chunks of this client per candidate, for balancing.
+    std::vector<uint32_t> in_flight(servers.size(), 0);
+    for (const auto& [id, other] : sweeps_)
+      for (const Chunk& c : other.chunks)
+        if (!c.done && !c.server.empty())
+          for (size_t s = 0; s < servers.size(); ++s)
+            if (servers[s].server_id == c.server) ++in_flight[s];
+    for (Chunk& c : sweep.chunks) {
+      if (c.done || !c.server.empty() || now < c.not_before) continue;
+      std::vector<ServerInfo> pool;
+      std::vector<uint32_t> pool_load;
+      for (size_t s = 0; s < servers.size(); ++s)
+        if (!c.refused.count(servers[s].server_id)) {
+          pool.push_back(servers[s]);
+          pool_load.push_back(in_flight[s]);
+        }
+      if (pool.empty()) {  // every server refused once: try them all again
+        c.refused.clear();
+        pool = servers;
+        pool_load = in_flight;
+      }
+      const size_t pick = BalanceChunks(1, pool, pool_load).front();
+      c.request.header.target_server = pool[pick].server_id;
+      const Status w = e_->requests.Write(c.request);
+      if (!w.ok()) {
+        if (w.code() == StatusCode::kInvalidArgument) {  // exceeds an IDL bound: never sendable
+          FailSweep(sweep, w);
+          return false;
+        }
+        c.not_before = now + std::chrono::milliseconds(100);
+        continue;
+      }
+      c.server = pool[pick].server_id;
+      ++c.attempts;
+      for (size_t s = 0; s < servers.size(); ++s)
+        if (servers[s].server_id == c.server) ++in_flight[s];
+      std::lock_guard<std::mutex> lock(sweep.state->mu);
+      sweep.state->chunks[c.index].attempts = c.attempts;
+    }
+    return true;
+  }
+
+  const std::string client_id_;
+  const std::chrono::milliseconds settle_;
+  std::unique_ptr<Entities> e_;
+  std::shared_ptr<Notifier> notifier_;
+  std::atomic<uint64_t> next_job_id_{0};
+  std::atomic<bool> stop_{false};
+
+  std::mutex mu_;
+  std::vector<Incoming> incoming_;  // Guarded by mu_.
+
+  mutable std::mutex board_mu_;
+  std::map<std::string, ServerEntry> board_;  // Guarded by board_mu_.
+
+  // DDS thread only.
+  std::map<uint64_t, Sweep> sweeps_;
+  std::map<uint64_t, std::pair<uint64_t, uint32_t>> by_job_;  // job id -> (sweep, chunk)
+  std::map<uint64_t, std::shared_ptr<SweepState>> retired_;   // ended jobs' ids, for late results
+
+  std::thread thread_;
+};
+
+}  // namespace
+
+StatusOr<std::unique_ptr<Backend>> CreateDdsBackend(const ClientOptions& options) {
+  return DdsBackend::Create(options);
+}
+
+}  // namespace aeromu::client::internal

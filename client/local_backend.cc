@@ -1,0 +1,201 @@
+// The embedded server: the server's job code (jobs::RunJob over SplitJob /
+// MergeResults) on a local thread pool, so a fresh machine needs no DDS.
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <thread>
+
+#include "client/internal.h"
+#include "core/aero/aero_table_cache.h"
+#include "server/jobs/chunking.h"
+#include "server/jobs/run_job.h"
+
+namespace aeromu::client::internal {
+namespace {
+
+constexpr const char* kLocalServerId = "local";
+
+struct LocalSweep {
+  std::shared_ptr<SweepState> state;
+  jobs::JobRequest request;
+  std::vector<jobs::JobRequest> parts;
+  std::vector<std::string> results;  // Guarded by LocalBackend::mu_.
+  size_t remaining = 0;              // Guarded by LocalBackend::mu_.
+  uint64_t points_done = 0;          // Guarded by LocalBackend::mu_.
+  uint64_t points_total = 0;
+};
+
+uint64_t Points(const jobs::JobRequest& r) {
+  switch (r.kind) {
+    case jobs::JobKind::kFrf: return r.frequencies_hz.size();
+    case jobs::JobKind::kMurs: return r.speeds_m_s.size() * std::max<size_t>(r.frequencies_hz.size(), 1);
+    default: return 1;
+  }
+}
+
+class LocalBackend final : public Backend {
+ public:
+  explicit LocalBackend(const ClientOptions& options) : client_id_(options.client_id) {
+    threads_ = options.embedded_threads > 0 ? options.embedded_threads
+                                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    notifier_ = std::make_shared<Notifier>();
+    notifier_->wake = [this] {
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        scan_cancel_ = true;
+      }
+      cv_.notify_all();
+    };
+    for (int i = 0; i < threads_; ++i) workers_.emplace_back([this] { Work(); });
+  }
+
+  ~LocalBackend() override {
+    notifier_->Clear();
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      stop_ = true;
+    }
+    cv_.notify_all();
+    for (std::thread& t : workers_) t.join();
+    for (auto& [id, sweep] : sweeps_)
+      sweep->state->Finish(Cancelled("job " + std::to_string(id) + ": client destroyed"), "");
+  }
+
+  StatusOr<std::shared_ptr<SweepState>> Submit(const jobs::JobRequest& request,
+                                               const SubmitOptions& options) override {
+    if (options.target != kAutoTarget && options.target != kLocalServerId)
+      return InvalidArgument("--server '" + options.target + "': the embedded client has one server, '" +
+                             kLocalServerId + "'");
+    auto sweep = std::make_shared<LocalSweep>();
+    sweep->request = request;
+    const int max_chunks = options.max_chunks > 0 ? options.max_chunks : 4 * threads_;
+    sweep->parts = jobs::SplitJob(request, max_chunks);
+    sweep->results.resize(sweep->parts.size());
+    sweep->remaining = sweep->parts.size();
+    for (const jobs::JobRequest& p : sweep->parts) sweep->points_total += Points(p);
+
+    auto state = std::make_shared<SweepState>();
+    state->deadline = Clock::now() + options.timeout;
+    state->on_progress = options.on_progress;
+    state->notifier = notifier_;
+    state->progress.total = sweep->points_total;
+    state->progress.chunk_count = static_cast<uint32_t>(sweep->parts.size());
+    for (size_t c = 0; c < sweep->parts.size(); ++c)
+      state->chunks.push_back(ChunkReport{static_cast<uint32_t>(c), 0, "", 0, false});
+    sweep->state = state;
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      state->sweep_id = ++next_id_;
+      for (size_t c = 0; c < sweep->parts.size(); ++c) queue_.emplace_back(state->sweep_id, c);
+      sweeps_[state->sweep_id] = sweep;
+    }
+    cv_.notify_all();
+    return state;
+  }
+
+  std::vector<ServerInfo> LiveServers() const override {
+    ServerInfo s;
+    s.server_id = kLocalServerId;
+    s.state = wire::ServerState::kReady;
+    s.threads = static_cast<uint32_t>(threads_);
+    std::lock_guard<std::mutex> lock(mu_);
+    s.queue_length = static_cast<uint32_t>(queue_.size());
+    return {s};
+  }
+  const std::string& client_id() const override { return client_id_; }
+  bool embedded() const override { return true; }
+
+ private:
+  void Work() {
+    std::unique_lock<std::mutex> lock(mu_);
+    for (;;) {
+      cv_.wait(lock, [this] { return stop_ || scan_cancel_ || !queue_.empty(); });
+      if (stop_) return;
+      if (scan_cancel_) {  // a handle asked to cancel (or timed out): end it now
+        scan_cancel_ = false;
+        for (auto it = sweeps_.begin(); it != sweeps_.end();) {
+          if (it->second->state->cancel_requested) {
+            it->second->state->Finish(Cancelled("job " + std::to_string(it->first) + " cancelled"), "");
+            it = sweeps_.erase(it);
+          } else {
+            ++it;
+          }
+        }
+        if (queue_.empty()) continue;
+      }
+      auto [id, chunk] = queue_.front();
+      queue_.pop_front();
+      auto it = sweeps_.find(id);
+      if (it == sweeps_.end()) continue;
+      std::shared_ptr<LocalSweep> sweep = it->second;
+      SweepState& st = *sweep->state;
+      if (st.cancel_requested || Clock::now() >= st.deadline) {
+        sweeps_.erase(id);
+        st.Finish(st.cancel_requested ? Cancelled("job " + std::to_string(id) + " cancelled")
+                                      : Status(StatusCode::kDeadlineExceeded,
+                                               "job " + std::to_string(id) + " timed out"),
+                  "");
+        continue;
+      }
+      lock.unlock();
+      {
+        std::lock_guard<std::mutex> l(st.mu);
+        st.chunks[chunk].attempts = 1;
+      }
+      jobs::JobResult r = jobs::RunJob(sweep->parts[chunk], &cache_);
+      lock.lock();
+      if (!sweeps_.count(id)) continue;  // failed or cancelled meanwhile
+      if (st.cancel_requested) r = jobs::JobResult{Cancelled("job " + std::to_string(id) + " cancelled"), ""};
+      if (!r.status.ok()) {
+        sweeps_.erase(id);
+        lock.unlock();
+        st.Finish(r.status, "");
+        lock.lock();
+        continue;
+      }
+      sweep->results[chunk] = std::move(r.json);
+      sweep->points_done += Points(sweep->parts[chunk]);
+      const bool last = --sweep->remaining == 0;
+      if (last) sweeps_.erase(id);
+      Progress p;
+      p.done = sweep->points_done;
+      p.total = sweep->points_total;
+      p.chunk_count = static_cast<uint32_t>(sweep->parts.size());
+      p.chunks_done = p.chunk_count - static_cast<uint32_t>(sweep->remaining);
+      lock.unlock();
+      {
+        std::lock_guard<std::mutex> l(st.mu);
+        st.chunks[chunk].server_id = kLocalServerId;
+        st.chunks[chunk].done = true;
+      }
+      st.SetProgress(p);
+      if (last) {
+        StatusOr<std::string> merged = jobs::MergeResults(sweep->request, sweep->results);
+        if (merged.ok()) st.Finish(Status::Ok(), std::move(merged).value());
+        else st.Finish(merged.status(), "");
+      }
+      lock.lock();
+    }
+  }
+
+  const std::string client_id_;
+  int threads_ = 1;
+  std::shared_ptr<Notifier> notifier_;
+  aero::AeroTableCache cache_;  // thread-safe
+  mutable std::mutex mu_;
+  std::condition_variable cv_;
+  bool stop_ = false;                                   // Guarded by mu_.
+  bool scan_cancel_ = false;                            // Guarded by mu_.
+  uint64_t next_id_ = 0;                                // Guarded by mu_.
+  std::deque<std::pair<uint64_t, size_t>> queue_;       // Guarded by mu_.
+  std::map<uint64_t, std::shared_ptr<LocalSweep>> sweeps_;  // Guarded by mu_.
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace
+
+StatusOr<std::unique_ptr<Backend>> CreateLocalBackend(const ClientOptions& options) {
+  return std::unique_ptr<Backend>(new LocalBackend(options));
+}
+
+}  // namespace aeromu::client::internal
