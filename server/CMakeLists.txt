@@ -7,3 +7,13 @@ aeromu_library(NAME jobs SOURCES jobs/run_job.cc jobs/chunking.cc
 # and the aeromu-server executable. -----------------------------------------
 aeromu_library(NAME service SOURCES convert.cc
   PUBLIC_DEPS aeromu::jobs aeromu::wire)
+
+find_package(spdlog REQUIRED)
+aeromu_library(NAME server SOURCES server.cc
+  PUBLIC_DEPS aeromu::service
+  PRIVATE_DEPS spdlog::spdlog nlohmann_json::nlohmann_json)
+target_compile_definitions(aeromu_server PRIVATE AEROMU_VERSION="${PROJECT_VERSION}")
+
+add_executable(aeromu-server main.cc)
+target_link_libraries(aeromu-server PRIVATE aeromu::server CLI11::CLI11 spdlog::spdlog)
+install(TARGETS aeromu-server RUNTIME DESTINATION bin)

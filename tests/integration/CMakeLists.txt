@@ -4,3 +4,23 @@
 set(AEROMU_TEST_DDS_URI "file://${PROJECT_SOURCE_DIR}/tests/data/cyclonedds-loopback.xml")
 
 aeromu_test(NAME server_convert_test SOURCES convert_test.cc DEPS aeromu::service LABELS unit TIMEOUT 60)
+
+aeromu_test(NAME server_process_test SOURCES server_test.cc
+  DEPS aeromu::server aeromu::io nlohmann_json::nlohmann_json LABELS integration TIMEOUT 120)
+if(TARGET server_process_test)
+  add_dependencies(server_process_test aeromu-server)
+  target_compile_definitions(server_process_test PRIVATE AEROMU_SERVER_BINARY="$<TARGET_FILE:aeromu-server>")
+endif()
+
+# gtest_discover_tests creates the cases at ctest time; this include file sets
+# CYCLONEDDS_URI on every discovered case (as tests/idl does).
+if(AEROMU_BUILD_TESTS)
+  set(_env_script "${CMAKE_CURRENT_BINARY_DIR}/integration_test_environment.cmake")
+  file(WRITE "${_env_script}"
+    "foreach(_list server_convert_test_TESTS server_process_test_TESTS)\n"
+    "  if(\${_list})\n"
+    "    set_tests_properties(\${\${_list}} PROPERTIES ENVIRONMENT \"CYCLONEDDS_URI=${AEROMU_TEST_DDS_URI}\")\n"
+    "  endif()\n"
+    "endforeach()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_env_script}")
+endif()

@@ -223,8 +223,8 @@ class TestClient {
     const auto end = Clock::now() + timeout;
     for (;;) {
       Drain();
-      auto it = status_.find(server_id);
-      if (it != status_.end() && pred(it->second)) return it->second;
+      auto it = statuses_.find(server_id);
+      if (it != statuses_.end() && pred(it->second)) return it->second;
       if (Clock::now() >= end)
         return Status(StatusCode::kDeadlineExceeded, "no matching status from " + server_id);
       std::this_thread::sleep_for(10ms);
@@ -237,8 +237,8 @@ class TestClient {
   }
   std::optional<wire::ServerStatusValue> LastStatus(const std::string& server_id) {
     Drain();
-    auto it = status_.find(server_id);
-    if (it == status_.end()) return std::nullopt;
+    auto it = statuses_.find(server_id);
+    if (it == statuses_.end()) return std::nullopt;
     return it->second;
   }
 
@@ -262,7 +262,7 @@ class TestClient {
       if (auto s = status_->Take(64); s.ok())
         for (auto& st : *s)
           if (st.valid()) {
-            status_[st.value.server_id] = st.value;
+            statuses_[st.value.server_id] = st.value;
             any = true;
           }
       if (!any) return;
@@ -283,7 +283,7 @@ class TestClient {
   std::optional<wire::Reader<wire::ServerStatusValue>> status_;
   std::map<uint64_t, wire::JobResultValue> results_by_job_;
   std::map<uint64_t, std::vector<wire::JobProgressValue>> progress_by_job_;
-  std::map<std::string, wire::ServerStatusValue> status_;
+  std::map<std::string, wire::ServerStatusValue> statuses_;
 };
 
 }  // namespace aeromu::testing

@@ -1,0 +1,72 @@
+// The aeromu compute server: one DDS thread takes job requests and enqueues
+// them in a bounded queue; a fixed worker pool splits sweeps into chunks,
+// runs them with the job layer (jobs::RunJob) and publishes progress and
+// results to the requesting client's partition. See docs/wire.md for the
+// protocol and docs/server-admin.md for operation.
+//
+// Threads (style.md §2.6): Run() is the DDS thread (the caller's); the
+// workers are started by Run() and joined before it returns; every DDS
+// entity is deleted after the workers, the participant last.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "core/common/status.h"
+
+namespace aeromu::service {
+
+/// Server settings (flags of aeromu-server; defaults documented here).
+struct ServerConfig {
+  std::string dds_config;         ///< Cyclone XML path or file:// URI; empty = CYCLONEDDS_URI.
+  int domain = 0;                 ///< DDS domain id.
+  std::string server_id;          ///< Unique on the domain; empty = "<host>-<pid>".
+  int threads = 1;                ///< Worker threads (>= 1).
+  std::size_t queue_capacity = 64;  ///< Jobs waiting to start; beyond it a request gets "busy".
+  std::size_t cache_mb = 512;     ///< Bound of the shared aerodynamic-table cache [MiB].
+  double status_period_s = 1.0;   ///< ServerStatus period [s] (also published on changes).
+  int chunks_per_thread = 4;      ///< A split sweep gets threads * this many chunks ...
+  std::size_t max_points_per_chunk = 256;  ///< ... or more, so no chunk exceeds this many points.
+  double drain_timeout_s = 600.0; ///< On SIGTERM: longest wait for queued/running jobs, then cancel.
+  Status Validate() const;
+};
+
+/// The server version string (the project version).
+const char* ServerVersion();
+
+/// "<hostname>-<pid>".
+std::string DefaultServerId();
+
+/// `result_json` with `"provenance": {"server": {...}}` added (server id,
+/// version, worker threads). Every other byte of the document is unchanged
+/// (nlohmann_json prints doubles round-trip exact). Returns the input if it is
+/// not a JSON object.
+std::string AddServerProvenance(const std::string& result_json, const std::string& server_id, int threads);
+
+class Server {
+ public:
+  /// Creates the participant (never on Cyclone's built-in default), topics,
+  /// request reader, waitset and status writer. Starts no thread.
+  static StatusOr<std::unique_ptr<Server>> Create(const ServerConfig& config);
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  /// Runs until `*stop` becomes true (set it from a signal handler; checked at
+  /// least every 200 ms), then drains: state DRAINING, new requests refused with
+  /// STATUS_UNAVAILABLE, queued and running jobs finished and their results
+  /// published. If `*abort` becomes true while draining, the remaining jobs are
+  /// cancelled. Returns OK after a clean drain.
+  Status Run(const std::atomic<bool>* stop, const std::atomic<bool>* abort);
+
+  const std::string& server_id() const;
+
+ private:
+  struct Impl;
+  explicit Server(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace aeromu::service

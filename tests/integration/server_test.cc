@@ -1,0 +1,284 @@
+// aeromu-server as a process over DDS on loopback: bit-identical results,
+// hostile requests, busy replies, cancellation, SIGTERM drain.
+// Each test uses its own domain (kDomainBase + index) and its own server PID.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "core/io/model_file.h"
+#include "server/convert.h"
+#include "server/jobs/run_job.h"
+#include "server/server.h"
+#include "tests/integration/server_process.h"
+
+namespace aeromu::testing {
+namespace {
+
+std::string Model(const char* name = "kth-labwing.toml") {
+  auto text = io::ReadTextFile(std::string(AEROMU_SOURCE_DIR) + "/models/" + name);
+  return text.ok() ? *text : std::string();
+}
+
+wire::JobRequestValue FrfRequest(const wire::RequestHeaderValue& h, int points, double f0 = 0.5, double df = 0.05) {
+  wire::JobRequestValue r;
+  r.header = h;
+  r.kind = wire::JobKind::kFrf;
+  r.model_document = Model();
+  r.theory = wire::Theory::kStrip;
+  r.speeds_m_s = {12.0};
+  for (int i = 0; i < points; ++i) r.frequencies_hz.push_back(f0 + df * i);
+  r.chunk = {h.job_id, 0, 1};
+  return r;
+}
+
+wire::JobRequestValue ModesRequest(const wire::RequestHeaderValue& h) {
+  wire::JobRequestValue r;
+  r.header = h;
+  r.kind = wire::JobKind::kModes;
+  r.model_document = Model();
+  r.chunk = {h.job_id, 0, 1};
+  return r;
+}
+
+ServerOptions Opts(int threads, int queue = 16) {
+  ServerOptions o;
+  o.threads = threads;
+  o.queue = queue;
+  return o;
+}
+
+struct Fixture {
+  std::unique_ptr<ServerProcess> server;
+  std::unique_ptr<TestClient> client;
+};
+
+// Starts a server on `domain` and a client, and waits for READY and the match.
+void StartServer(int index, ServerOptions options, Fixture* f) {
+  options.domain = kDomainBase + index;
+  auto s = ServerProcess::Start(options);
+  ASSERT_TRUE(s.ok()) << s.status();
+  f->server = std::move(s).value();
+  auto c = TestClient::Create(options.domain);
+  ASSERT_TRUE(c.ok()) << c.status();
+  f->client = std::move(c).value();
+  ASSERT_TRUE(f->client->WaitReady(f->server->server_id(), 20s).ok()) << "log: " << f->server->log_file();
+  ASSERT_TRUE(f->client->WaitForServer(10s).ok());
+}
+
+void ExpectAnswersModes(Fixture& f) {
+  const auto req = ModesRequest(f.client->NextHeader(f.server->server_id()));
+  ASSERT_TRUE(f.client->Send(req).ok());
+  auto r = f.client->WaitResult(req.header.job_id, 20s);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->status, StatusCode::kOk) << r->message;
+  EXPECT_EQ(r->server_id, f.server->server_id());
+  EXPECT_TRUE(f.server->running());
+}
+
+TEST(ServerProcess, FrfThroughServerIsBitIdenticalToRunJob) {
+  Fixture f;
+  ASSERT_NO_FATAL_FAILURE(StartServer(0, Opts(2), &f));
+  const auto req = FrfRequest(f.client->NextHeader(f.server->server_id()), 401);
+  ASSERT_TRUE(f.client->Send(req).ok());
+  auto got = f.client->WaitResult(req.header.job_id, 60s);
+  ASSERT_TRUE(got.ok()) << got.status();
+  ASSERT_EQ(got->status, StatusCode::kOk) << got->message;
+  EXPECT_EQ(got->header, req.header);
+  EXPECT_EQ(got->chunk, req.chunk);
+
+  auto direct_request = service::ToJobRequest(req);
+  ASSERT_TRUE(direct_request.ok());
+  aero::AeroTableCache cache;
+  const jobs::JobResult direct = jobs::RunJob(*direct_request, &cache);
+  ASSERT_TRUE(direct.status.ok()) << direct.status;
+  // The document is RunJob's plus provenance.server; every other byte is the same.
+  EXPECT_EQ(got->result_json, service::AddServerProvenance(direct.json, f.server->server_id(), 2));
+  nlohmann::json doc = nlohmann::json::parse(got->result_json);
+  EXPECT_EQ(doc["provenance"]["server"]["server_id"], f.server->server_id());
+  EXPECT_EQ(doc["provenance"]["server"]["threads"], 2);
+  doc["provenance"].erase("server");
+  if (doc["provenance"].empty()) doc.erase("provenance");
+  EXPECT_EQ(doc.dump(), direct.json);
+
+  // It ran as several chunks, with progress up to done == total.
+  const auto& progress = f.client->Progress(req.header.job_id);
+  ASSERT_FALSE(progress.empty());
+  EXPECT_GT(progress.back().total, 1u);
+  EXPECT_EQ(progress.back().done, progress.back().total);
+  EXPECT_EQ(f.server->Stop(), 0);
+}
+
+TEST(ServerProcess, HostileRequestsGetErrorsAndTheServerStaysUp) {
+  Fixture f;
+  ASSERT_NO_FATAL_FAILURE(StartServer(1, Opts(2), &f));
+  const std::string id = f.server->server_id();
+  auto expect_error = [&](wire::JobRequestValue req, StatusCode code, const std::string& needle) {
+    ASSERT_TRUE(f.client->Send(req).ok());
+    auto r = f.client->WaitResult(req.header.job_id, 20s);
+    ASSERT_TRUE(r.ok()) << r.status() << " (" << needle << ")";
+    EXPECT_EQ(r->status, code) << r->message;
+    EXPECT_NE(r->message.find(needle), std::string::npos) << r->message;
+    EXPECT_TRUE(r->result_json.empty());
+  };
+  {  // bad TOML
+    auto req = FrfRequest(f.client->NextHeader(id), 10);
+    req.model_document = "[structure\nthis is = = not toml";
+    expect_error(req, StatusCode::kInvalidArgument, "model_document");
+  }
+  {  // NaN speed
+    auto req = FrfRequest(f.client->NextHeader(id), 10);
+    req.speeds_m_s = {std::numeric_limits<double>::quiet_NaN()};
+    expect_error(req, StatusCode::kInvalidArgument, "speed");
+  }
+  {  // NaN inside a split frequency sweep: the whole job's message (index 150)
+    auto req = FrfRequest(f.client->NextHeader(id), 300);
+    req.frequencies_hz[150] = std::numeric_limits<double>::quiet_NaN();
+    expect_error(req, StatusCode::kInvalidArgument, "freqs[150]");
+  }
+  {  // just under the wire bound, refused by the job layer (frf takes one speed)
+    auto req = FrfRequest(f.client->NextHeader(id), 4);
+    req.speeds_m_s.assign(wire::kMaxSweepPoints, 12.0);
+    expect_error(req, StatusCode::kInvalidArgument, "speed: 65536 points exceed the limit of 1");
+  }
+  {  // beyond the wire bound: refused at the writer, nothing sent
+    auto req = FrfRequest(f.client->NextHeader(id), 4);
+    req.frequencies_hz.assign(wire::kMaxSweepPoints + 1, 1.0);
+    const Status s = f.client->Send(req);
+    EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+    EXPECT_NE(s.message().find("frequencies_hz"), std::string::npos) << s;
+  }
+  {  // a model over 4 MiB: refused at the writer
+    auto req = ModesRequest(f.client->NextHeader(id));
+    req.model_document.assign(wire::kMaxModelBytes + 1, '#');
+    const Status s = f.client->Send(req);
+    EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+    EXPECT_NE(s.message().find("model_document"), std::string::npos) << s;
+  }
+  {  // a job kind this server's job layer does not have
+    auto req = ModesRequest(f.client->NextHeader(id));
+    req.kind = wire::JobKind::kMu;
+    expect_error(req, StatusCode::kInvalidArgument, "JobRequest.kind");
+  }
+  {  // a kind value outside the enum: refused by the writer or dropped on receipt, never run
+    auto req = ModesRequest(f.client->NextHeader(id));
+    req.kind = static_cast<wire::JobKind>(42);
+    (void)f.client->Send(req);
+    EXPECT_FALSE(f.client->GotResultWithin(req.header.job_id, 1s));
+  }
+  {  // addressed to another server: ignored, no reply
+    auto req = ModesRequest(f.client->NextHeader("some-other-server"));
+    ASSERT_TRUE(f.client->Send(req).ok());
+    EXPECT_FALSE(f.client->GotResultWithin(req.header.job_id, 1500ms));
+  }
+  ExpectAnswersModes(f);
+  EXPECT_EQ(f.server->Stop(), 0);
+}
+
+TEST(ServerProcess, FullQueueGetsABusyReply) {
+  Fixture f;
+  ASSERT_NO_FATAL_FAILURE(StartServer(2, Opts(1, 1), &f));
+  const std::string id = f.server->server_id();
+  const auto a = FrfRequest(f.client->NextHeader(id), 20000, 0.5, 0.0005);  // long: runs on the worker
+  ASSERT_TRUE(f.client->Send(a).ok());
+  // Wait until A has started (its progress total is its chunk count).
+  const auto end = Clock::now() + 20s;
+  while (Clock::now() < end && (f.client->Progress(a.header.job_id).empty() ||
+                                f.client->Progress(a.header.job_id).back().total == 0))
+    std::this_thread::sleep_for(10ms);
+  const auto b = FrfRequest(f.client->NextHeader(id), 20000, 0.5, 0.0005);  // waits in the queue
+  ASSERT_TRUE(f.client->Send(b).ok());
+  ASSERT_TRUE(f.client->WaitStatus(id, [](const wire::ServerStatusValue& s) { return s.queue_length == 1; }, 10s).ok());
+  const auto c = ModesRequest(f.client->NextHeader(id));  // no room
+  ASSERT_TRUE(f.client->Send(c).ok());
+  auto busy = f.client->WaitResult(c.header.job_id, 10s);
+  ASSERT_TRUE(busy.ok()) << busy.status();
+  EXPECT_EQ(busy->status, StatusCode::kUnavailable);
+  EXPECT_EQ(busy->message, "server " + id + " busy: queue full (1 jobs)");
+  auto st = f.client->LastStatus(id);
+  ASSERT_TRUE(st.has_value());
+  EXPECT_EQ(st->queue_capacity, 1u);
+  // Cancel both; the queue empties and the server answers again.
+  ASSERT_TRUE(f.client->Cancel(b).ok());
+  ASSERT_TRUE(f.client->Cancel(a).ok());
+  auto rb = f.client->WaitResult(b.header.job_id, 10s);
+  ASSERT_TRUE(rb.ok()) << rb.status();
+  EXPECT_EQ(rb->status, StatusCode::kCancelled);
+  auto ra = f.client->WaitResult(a.header.job_id, 10s);
+  ASSERT_TRUE(ra.ok()) << ra.status();
+  EXPECT_EQ(ra->status, StatusCode::kCancelled);
+  ExpectAnswersModes(f);
+  EXPECT_EQ(f.server->Stop(), 0);
+}
+
+TEST(ServerProcess, CancellationFreesTheWorkers) {
+  Fixture f;
+  ASSERT_NO_FATAL_FAILURE(StartServer(3, Opts(2), &f));
+  const std::string id = f.server->server_id();
+  const auto big = FrfRequest(f.client->NextHeader(id), 60000, 0.5, 0.0002);
+  ASSERT_TRUE(f.client->Send(big).ok());
+  const auto end = Clock::now() + 20s;
+  while (Clock::now() < end && (f.client->Progress(big.header.job_id).empty() ||
+                                f.client->Progress(big.header.job_id).back().done == 0))
+    std::this_thread::sleep_for(10ms);
+  ASSERT_FALSE(f.client->Progress(big.header.job_id).empty());
+  const auto t0 = Clock::now();
+  ASSERT_TRUE(f.client->Cancel(big).ok());
+  auto r = f.client->WaitResult(big.header.job_id, 10s);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->status, StatusCode::kCancelled) << r->message;
+  const auto small = ModesRequest(f.client->NextHeader(id));
+  ASSERT_TRUE(f.client->Send(small).ok());
+  auto rs = f.client->WaitResult(small.header.job_id, 10s);
+  ASSERT_TRUE(rs.ok()) << rs.status();
+  EXPECT_EQ(rs->status, StatusCode::kOk);
+  const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  std::printf("cancel -> cancelled result -> next job done: %.0f ms\n", ms);
+  EXPECT_LT(ms, 5000.0);
+  EXPECT_EQ(f.server->Stop(), 0);
+}
+
+TEST(ServerProcess, SigtermWhileAJobRunsDeliversItsResultThenExitsZero) {
+  Fixture f;
+  ASSERT_NO_FATAL_FAILURE(StartServer(4, Opts(2), &f));
+  const std::string id = f.server->server_id();
+  const auto job = FrfRequest(f.client->NextHeader(id), 30000, 0.5, 0.0005);  // ~1.5 s on 2 workers
+  ASSERT_TRUE(f.client->Send(job).ok());
+  const auto end = Clock::now() + 20s;
+  while (Clock::now() < end && (f.client->Progress(job.header.job_id).empty() ||
+                                f.client->Progress(job.header.job_id).back().total == 0))
+    std::this_thread::sleep_for(5ms);
+  f.server->Terminate();
+  ASSERT_TRUE(f.client->WaitStatus(id, [](const wire::ServerStatusValue& s) {
+    return s.state == wire::ServerState::kDraining || s.state == wire::ServerState::kStopping; }, 10s).ok());
+  auto r = f.client->WaitResult(job.header.job_id, 60s);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->status, StatusCode::kOk) << r->message;
+  EXPECT_TRUE(f.server->WaitExit(30s));
+  EXPECT_EQ(f.server->ExitCode(), 0);
+}
+
+TEST(ServerProcess, RefusesToRunWithoutAnExplicitDdsConfig) {
+  const std::string cmd = std::string("timeout 20 env -u CYCLONEDDS_URI ") + AEROMU_SERVER_BINARY +
+                          " --domain " + std::to_string(kDomainBase + 5) + " > /tmp/aeromu-noconfig.log 2>&1";
+  const int st = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 2);
+  auto text = io::ReadTextFile("/tmp/aeromu-noconfig.log");
+  ASSERT_TRUE(text.ok());
+  EXPECT_NE(text->find("--dds-config"), std::string::npos) << *text;
+}
+
+TEST(ServerProcess, KilledServerIsStoppedByItsPid) {
+  Fixture f;
+  ASSERT_NO_FATAL_FAILURE(StartServer(6, Opts(1), &f));
+  f.server->Kill9();
+  EXPECT_FALSE(f.server->running());
+  EXPECT_EQ(f.server->ExitCode(), -SIGKILL);
+}
+
+}  // namespace
+}  // namespace aeromu::testing
