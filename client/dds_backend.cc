@@ -5,7 +5,6 @@
 // whose server is lost is rewritten (same instance) with another target_server.
 #include <algorithm>
 #include <atomic>
-#include <cstring>
 #include <map>
 #include <set>
 #include <thread>
@@ -15,13 +14,11 @@
 #include "idl/wire/wire.h"
 #include "server/jobs/chunking.h"
 
+#include <nlohmann/json.hpp>
+
 namespace aeromu::client::internal {
 namespace {
 
-// A server seen alive this long counts as able to reply even if its result
-// writer has not been matched to our reader yet (a server that creates its
-// per-client writers lazily, dds.md P5).
-constexpr auto kReplyPathGrace = std::chrono::milliseconds(1500);
 constexpr auto kWaitSlice = std::chrono::milliseconds(100);
 constexpr size_t kMaxRetired = 4096;
 
@@ -39,9 +36,6 @@ struct ServerEntry {
   ServerInfo info;
   bool alive = false;
   Clock::time_point alive_since;
-  dds_instance_handle_t publication = 0;  // the status writer (for its participant)
-  bool have_participant = false;
-  dds_guid_t participant{};
 };
 
 struct Chunk {
@@ -73,7 +67,16 @@ struct Incoming {
   SubmitOptions options;
 };
 
-bool SameGuid(const dds_guid_t& a, const dds_guid_t& b) { return std::memcmp(a.v, b.v, sizeof(a.v)) == 0; }
+// The server adds {"provenance": {"server": ...}} to its document; the client
+// reports the server per chunk instead (ChunkReport), so that the merged
+// document is byte for byte what jobs::RunJob prints, wherever it ran.
+StatusOr<std::string> StripProvenance(const std::string& doc) {
+  if (doc.find("\"provenance\"") == std::string::npos) return doc;
+  nlohmann::json j = nlohmann::json::parse(doc, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return InvalidArgument("server result: malformed JSON");
+  if (j.is_object()) j.erase("provenance");
+  return j.dump();
+}
 
 class DdsBackend final : public Backend {
  public:
@@ -217,8 +220,6 @@ class DdsBackend final : public Backend {
           entry.info = ServerInfo{s.value.server_id,   s.value.version,        s.value.state,
                                   s.value.threads,     s.value.queue_length,   s.value.queue_capacity,
                                   s.value.jobs_completed, s.value.uptime_s};
-          if (entry.publication != s.info.publication_handle) entry.have_participant = false;
-          entry.publication = s.info.publication_handle;
         }
         entry.info.server_id = s.value.server_id;
         if (!alive) {
@@ -226,14 +227,6 @@ class DdsBackend final : public Backend {
         } else if (s.valid()) {
           if (!entry.alive) entry.alive_since = Clock::now();
           entry.alive = true;
-        }
-        if (entry.alive && !entry.have_participant && entry.publication != 0) {
-          if (dds_builtintopic_endpoint_t* ep =
-                  dds_get_matched_publication_data(e_->status.handle(), entry.publication)) {
-            entry.participant = ep->participant_key;
-            entry.have_participant = true;
-            dds_builtintopic_free_endpoint(ep);
-          }
         }
       }
     }
@@ -261,8 +254,9 @@ class DdsBackend final : public Backend {
         Sweep& sweep = sweeps_.at(where->second.first);
         Chunk& c = sweep.chunks[where->second.second];
         if (c.done || c.server != s.value.server_id) continue;
-        c.points_done = s.value.done;
-        if (s.value.total > 0) c.points_total = s.value.total;
+        // The server counts in its own units (its internal chunks): scale to points.
+        if (s.value.total > 0)
+          c.points_done = c.points_total * std::min(s.value.done, s.value.total) / s.value.total;
         PublishProgress(sweep);
       }
     }
@@ -301,8 +295,13 @@ class DdsBackend final : public Backend {
       FailSweep(sweep, st);
       return;
     }
+    StatusOr<std::string> doc = StripProvenance(r.result_json);
+    if (!doc.ok()) {
+      FailSweep(sweep, doc.status());
+      return;
+    }
     c.done = true;
-    c.json = std::move(r.result_json);
+    c.json = std::move(doc).value();
     c.points_done = c.points_total;
     (void)e_->requests.Unregister(c.request);  // done: never replayed to a server
     ++sweep.done_count;
@@ -366,33 +365,22 @@ class DdsBackend final : public Backend {
   std::vector<ServerInfo> Candidates(const std::string& target, size_t* seen_alive) {
     std::vector<ServerInfo> out;
     std::lock_guard<std::mutex> lock(board_mu_);
-    const Clock::time_point now = Clock::now();
     size_t alive = 0;
-    std::vector<dds_guid_t> reply_participants = MatchedResultParticipants();
     for (const auto& [id, s] : board_) {
       if (!s.alive) continue;
       ++alive;
       if (target != kAutoTarget && id != target) continue;
       if (s.info.state != wire::ServerState::kReady && s.info.state != wire::ServerState::kBusy) continue;
-      bool reply_path = now - s.alive_since >= kReplyPathGrace;
-      for (const dds_guid_t& g : reply_participants)
-        if (s.have_participant && SameGuid(g, s.participant)) reply_path = true;
-      if (reply_path) out.push_back(s.info);
+      out.push_back(s.info);
     }
     if (seen_alive) *seen_alive = alive;
-    return out;
-  }
-
-  std::vector<dds_guid_t> MatchedResultParticipants() {
-    std::vector<dds_guid_t> out;
-    dds_instance_handle_t handles[64];
-    const dds_return_t n = dds_get_matched_publications(e_->results.handle(), handles, 64);
-    for (dds_return_t i = 0; i < std::min<dds_return_t>(n, 64); ++i) {
-      if (dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(e_->results.handle(), handles[i])) {
-        out.push_back(ep->participant_key);
-        dds_builtintopic_free_endpoint(ep);
-      }
-    }
+    // Busy servers refuse new jobs: use them only if no server is ready.
+    const bool any_ready = std::any_of(out.begin(), out.end(),
+                                       [](const ServerInfo& s) { return s.state == wire::ServerState::kReady; });
+    if (any_ready)
+      out.erase(std::remove_if(out.begin(), out.end(),
+                               [](const ServerInfo& s) { return s.state != wire::ServerState::kReady; }),
+                out.end());
     return out;
   }
 
