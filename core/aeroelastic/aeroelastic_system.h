@@ -18,6 +18,7 @@
 namespace aeromu::aeroelastic {
 
 using AeroFunction = std::function<StatusOr<aero::GeneralizedForces>(double k)>;
+using DecompositionFunction = std::function<StatusOr<aero::CirculationDecomposition>(double k)>;
 
 struct AeroelasticSystem {
   Eigen::VectorXd Omega;    ///< In-vacuum circular frequencies omega_j [rad/s] (diagonal of Omega).
@@ -29,6 +30,9 @@ struct AeroelasticSystem {
   double b_ref = 1.0;       ///< Reference semichord b [m] in k = omega b / u.
   double k_max = 0.0;       ///< Largest k the aerodynamics can be asked for (0 = unbounded).
   AeroFunction aero;        ///< A(ik), a(ik) per dynamic pressure.
+  /// Eqs. (6)-(7) at k, consistent with `aero` to round-off; empty unless the
+  /// aerodynamics come from the lifting line (the gamma-uncertainty needs it).
+  DecompositionFunction decomposition;
 
   int num_modes() const { return static_cast<int>(Omega.size()); }
   double DynamicPressure(double u) const { return 0.5 * density * u * u; }

@@ -52,6 +52,8 @@ StatusOr<WingSystem> BuildWingSystem(const WingModel& model, const std::string& 
   s.k_max = ws.table->k_max();
   std::shared_ptr<const aero::AeroTable> table = ws.table;
   s.aero = [table](double k) { return table->Evaluate(k); };
+  if (table->theory() == aero::Theory::kLiftingLine)
+    s.decomposition = [table](double k) { return table->EvaluateDecomposition(k); };
   return ws;
 }
 
