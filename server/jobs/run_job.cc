@@ -63,6 +63,33 @@ StatusOr<std::vector<int>> SensorRows(const structure::ModalModel& modal,
   return rows;
 }
 
+// ---- provenance (server engineer; additive) ---------------------------------
+// Solver settings behind a result, added as its "provenance" object: theory,
+// aerodynamic table (k-grid size, k_max, b_ref), modes and, for p-k, the
+// options. Per-point convergence and tracking flags stay on the points
+// (branches[].points[].converged / correlation / reassigned). The server adds
+// provenance.server (id, version, threads) on top.
+const aeroelastic::PkOptions kPkOptionsUsed{};  // RunFlutter calls SolvePk with the defaults
+
+void AddProvenance(const aeroelastic::WingSystem& ws, const aeroelastic::PkOptions* pk, json* out) {
+  json p;
+  p["theory"] = aero::TheoryName(ws.table->theory());
+  p["table"] = {{"k_points", ws.table->k_grid().size()},
+                {"k_max", ws.table->k_max()},
+                {"b_ref_m", ws.table->b_ref()},
+                {"modes", ws.table->num_modes()}};
+  p["modes"] = ws.modal.num_modes();
+  p["density_kg_m3"] = ws.system.density;
+  if (pk)
+    p["pk"] = {{"tolerance", pk->tolerance},
+               {"max_iterations", pk->max_iterations},
+               {"min_correlation", pk->min_correlation},
+               {"max_refinements", pk->max_refinements},
+               {"refine_crossings", pk->refine_crossings},
+               {"crossing_tolerance", pk->crossing_tolerance}};
+  (*out)["provenance"] = p;
+}
+
 StatusOr<json> RunModes(const JobRequest& r) {
   AEROMU_ASSIGN_OR_RETURN(const Prepared p, Prepare(r));
   AEROMU_ASSIGN_OR_RETURN(const structure::ModalModel modal, aeroelastic::BuildModalModel(p.model));
@@ -124,6 +151,7 @@ StatusOr<json> RunFlutter(const JobRequest& r, aero::AeroTableCache* cache) {
                     {"unconverged_points", pk.summary.unconverged_points},
                     {"reassignments", pk.summary.reassignments},
                     {"low_correlation_points", pk.summary.low_correlation_points}};
+  AddProvenance(ws, &kPkOptionsUsed, &out);
   return out;
 }
 
@@ -157,6 +185,7 @@ StatusOr<json> RunFrf(const JobRequest& r, aero::AeroTableCache* cache) {
     sensors.push_back({{"name", frf.sensor_names[s]}, {"points", pts}});
   }
   out["sensors"] = sensors;
+  AddProvenance(ws, nullptr, &out);
   return out;
 }
 
