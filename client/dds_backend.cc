@@ -67,14 +67,17 @@ struct Incoming {
   SubmitOptions options;
 };
 
-// The server adds {"provenance": {"server": ...}} to its document; the client
+// The server adds "provenance": {"server": {...}} to its document; the client
 // reports the server per chunk instead (ChunkReport), so that the merged
 // document is byte for byte what jobs::RunJob prints, wherever it ran.
 StatusOr<std::string> StripProvenance(const std::string& doc) {
   if (doc.find("\"provenance\"") == std::string::npos) return doc;
   nlohmann::json j = nlohmann::json::parse(doc, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) return InvalidArgument("server result: malformed JSON");
-  if (j.is_object()) j.erase("provenance");
+  if (j.is_object() && j.contains("provenance") && j["provenance"].is_object()) {
+    j["provenance"].erase("server");
+    if (j["provenance"].empty()) j.erase("provenance");
+  }
   return j.dump();
 }
 

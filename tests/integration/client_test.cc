@@ -1,0 +1,319 @@
+// aeromu::client and the aeromu CLI against real aeromu-server processes on
+// loopback (tests/integration/server_process.h starts and stops them by PID):
+// a client that starts first, a sweep shared by two servers, kill -9 of one
+// server mid-sweep, cancellation, busy servers, and CLI server mode vs embedded.
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "client/client.h"
+#include "core/io/model_file.h"
+#include "server/jobs/run_job.h"
+#include "tests/integration/server_process.h"
+
+namespace aeromu::client {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::Clock;
+using testing::ServerOptions;
+using testing::ServerProcess;
+
+// Domains of this file (tests/idl: 171-179, server tests: 180 + index).
+constexpr int kDomainClientFirst = 201;
+constexpr int kDomainTwoServers = 202;
+constexpr int kDomainKill = 203;
+constexpr int kDomainCancel = 204;
+constexpr int kDomainCli = 205;
+constexpr int kDomainBusy = 206;
+
+const std::string kKth = std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml";
+const std::string kGoland = std::string(AEROMU_SOURCE_DIR) + "/models/goland.toml";
+
+jobs::JobRequest FrfRequest(int points) {
+  jobs::JobRequest r;
+  r.kind = jobs::JobKind::kFrf;
+  r.model_toml = io::ReadTextFile(kKth).value();
+  r.model_source = kKth;
+  r.speeds_m_s = {10.0};
+  for (int i = 0; i < points; ++i) r.frequencies_hz.push_back(0.5 + 0.001 * i);
+  return r;
+}
+
+std::string Reference(const jobs::JobRequest& r) {
+  aero::AeroTableCache cache;
+  jobs::JobResult res = jobs::RunJob(r, &cache);
+  EXPECT_TRUE(res.status.ok()) << res.status;
+  return res.json;
+}
+
+StatusOr<Client> MakeClient(int domain) {
+  ClientOptions o;
+  o.dds_config = testing::LoopbackConfigPath();
+  o.domain = static_cast<uint32_t>(domain);
+  return Client::Create(o);
+}
+
+std::unique_ptr<ServerProcess> StartServer(int domain, const std::string& id, int threads = 1, int queue = 16) {
+  ServerOptions o;
+  o.domain = domain;
+  o.server_id = testing::UniqueId(id);
+  o.threads = threads;
+  o.queue = queue;
+  auto s = ServerProcess::Start(o);
+  EXPECT_TRUE(s.ok()) << s.status();
+  return s.ok() ? std::move(s).value() : nullptr;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Times the server logged job `job_id` of `client_id` as computed (status=OK).
+int CountComputed(const std::string& log, const std::string& client_id, uint64_t job_id) {
+  const std::string needle = "job client=" + client_id + " job=" + std::to_string(job_id) + " kind=";
+  int n = 0;
+  for (size_t pos = log.find(needle); pos != std::string::npos; pos = log.find(needle, pos + 1)) {
+    const size_t eol = log.find('\n', pos);
+    if (log.substr(pos, eol - pos).find("status=OK") != std::string::npos) ++n;
+  }
+  return n;
+}
+
+// Polls (bounded) until `pred` holds.
+template <typename Pred>
+bool WaitFor(Pred pred, std::chrono::milliseconds timeout) {
+  const auto end = Clock::now() + timeout;
+  while (!pred()) {
+    if (Clock::now() >= end) return false;
+    std::this_thread::sleep_for(10ms);
+  }
+  return true;
+}
+
+TEST(ClientIntegration, ClientStartedBeforeServerCompletesWhenServerComesUp) {
+  const jobs::JobRequest req = FrfRequest(400);
+  auto client = MakeClient(kDomainClientFirst);
+  ASSERT_TRUE(client.ok()) << client.status();
+  SubmitOptions so;
+  so.timeout = 60s;
+  auto h = client->Submit(req, so);
+  ASSERT_TRUE(h.ok()) << h.status();
+  std::this_thread::sleep_for(800ms);
+  EXPECT_FALSE(h->done());
+  EXPECT_TRUE(client->LiveServers().empty());
+  auto server = StartServer(kDomainClientFirst, "late");
+  ASSERT_NE(server, nullptr);
+  StatusOr<std::string> r = h->Wait(Clock::now() + 40s);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(*r, Reference(req));
+  ASSERT_EQ(h->chunks().size(), 1u);
+  EXPECT_EQ(h->chunks()[0].server_id, server->server_id());
+}
+
+TEST(ClientIntegration, TwoServersShareASweepIdenticalToOneServerAndRunJob) {
+  auto s1 = StartServer(kDomainTwoServers, "share-a");
+  auto s2 = StartServer(kDomainTwoServers, "share-b");
+  ASSERT_TRUE(s1 && s2);
+  auto client = MakeClient(kDomainTwoServers);
+  ASSERT_TRUE(client.ok()) << client.status();
+  ASSERT_TRUE(client->WaitForServers(2, 20s).ok());
+  const jobs::JobRequest req = FrfRequest(3000);
+  const std::string ref = Reference(req);
+
+  auto both = client->Submit(req);
+  ASSERT_TRUE(both.ok()) << both.status();
+  StatusOr<std::string> merged = both->Wait(Clock::now() + 60s);
+  ASSERT_TRUE(merged.ok()) << merged.status();
+  EXPECT_EQ(*merged, ref);
+  const std::vector<ChunkReport> chunks = both->chunks();
+  ASSERT_EQ(chunks.size(), 2u);
+  std::set<std::string> servers;
+  for (const ChunkReport& c : chunks) {
+    EXPECT_TRUE(c.done);
+    EXPECT_EQ(c.attempts, 1u);
+    servers.insert(c.server_id);
+  }
+  EXPECT_EQ(servers, (std::set<std::string>{s1->server_id(), s2->server_id()}));
+  EXPECT_EQ(both->discarded_results(), 0u);
+
+  SubmitOptions one;
+  one.target = s1->server_id();
+  auto single = client->Submit(req, one);
+  ASSERT_TRUE(single.ok());
+  StatusOr<std::string> alone = single->Wait(Clock::now() + 60s);
+  ASSERT_TRUE(alone.ok()) << alone.status();
+  EXPECT_EQ(*alone, *merged);
+  ASSERT_EQ(single->chunks().size(), 1u);
+  EXPECT_EQ(single->chunks()[0].server_id, s1->server_id());
+
+  // Each chunk was computed exactly once, by the server the client accepted.
+  s1->Stop();
+  s2->Stop();
+  const std::string log1 = ReadFile(s1->log_file()), log2 = ReadFile(s2->log_file());
+  for (const ChunkReport& c : chunks) {
+    EXPECT_EQ(CountComputed(log1, client->client_id(), c.job_id) + CountComputed(log2, client->client_id(), c.job_id),
+              1)
+        << "chunk " << c.index;
+    const std::string& log = c.server_id == s1->server_id() ? log1 : log2;
+    EXPECT_EQ(CountComputed(log, client->client_id(), c.job_id), 1) << "chunk " << c.index;
+  }
+}
+
+TEST(ClientIntegration, KillNineOfOneServerMidSweepCompletesOnTheOther) {
+  auto a = StartServer(kDomainKill, "victim");
+  auto b = StartServer(kDomainKill, "survivor");
+  ASSERT_TRUE(a && b);
+  auto client = MakeClient(kDomainKill);
+  ASSERT_TRUE(client.ok()) << client.status();
+  ASSERT_TRUE(client->WaitForServers(2, 20s).ok());
+  const jobs::JobRequest req = FrfRequest(16000);
+  SubmitOptions so;
+  so.max_chunks = 16;
+  so.timeout = 90s;
+  auto h = client->Submit(req, so);
+  ASSERT_TRUE(h.ok()) << h.status();
+  // Kill the victim once it has delivered a chunk (so it holds queued ones).
+  const std::string victim = a->server_id();
+  ASSERT_TRUE(WaitFor(
+      [&] {
+        for (const ChunkReport& c : h->chunks())
+          if (c.done && c.server_id == victim) return true;
+        return false;
+      },
+      30s));
+  a->Kill9();
+  EXPECT_TRUE(WaitFor(
+      [&] {
+        for (const ServerInfo& s : client->LiveServers())
+          if (s.server_id == victim) return false;
+        return true;
+      },
+      5s))
+      << "liveliness loss not seen";
+  StatusOr<std::string> r = h->Wait(Clock::now() + 60s);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(*r, Reference(req));
+  int moved = 0;
+  for (const ChunkReport& c : h->chunks()) {
+    EXPECT_TRUE(c.done);
+    if (c.attempts > 1) {
+      ++moved;
+      EXPECT_EQ(c.server_id, b->server_id()) << "chunk " << c.index;
+    }
+  }
+  EXPECT_GT(moved, 0);
+  // The survivor computed each chunk it delivered exactly once.
+  b->Stop();
+  const std::string log = ReadFile(b->log_file());
+  for (const ChunkReport& c : h->chunks())
+    if (c.server_id == b->server_id()) {
+      EXPECT_EQ(CountComputed(log, client->client_id(), c.job_id), 1);
+    }
+}
+
+TEST(ClientIntegration, CancelThroughTheClient) {
+  auto server = StartServer(kDomainCancel, "cancel");
+  ASSERT_NE(server, nullptr);
+  auto client = MakeClient(kDomainCancel);
+  ASSERT_TRUE(client.ok()) << client.status();
+  ASSERT_TRUE(client->WaitForServers(1, 20s).ok());
+  SubmitOptions so;
+  so.max_chunks = 16;
+  std::atomic<int> callbacks{0};
+  so.on_progress = [&](const Progress&) { ++callbacks; };
+  auto h = client->Submit(FrfRequest(16000), so);
+  ASSERT_TRUE(h.ok());
+  ASSERT_TRUE(WaitFor([&] { return h->progress().chunks_done >= 1; }, 30s));
+  const auto t0 = Clock::now();
+  h->Cancel();
+  StatusOr<std::string> r = h->Wait(Clock::now() + 10s);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::kCancelled) << r.status();
+  EXPECT_LT(Clock::now() - t0, 2s);
+  EXPECT_GT(callbacks.load(), 0);
+  // The server dropped the disposed chunks instead of computing them.
+  EXPECT_TRUE(WaitFor(
+      [&] {
+        auto live = client->LiveServers();
+        return live.size() == 1 && live[0].queue_length == 0;
+      },
+      10s));
+  server->Stop();
+  EXPECT_NE(ReadFile(server->log_file()).find("cancelled by the client"), std::string::npos);
+}
+
+TEST(ClientIntegration, BusyServerRepliesAreRetriedUntilDone) {
+  auto server = StartServer(kDomainBusy, "busy", /*threads=*/1, /*queue=*/1);
+  ASSERT_NE(server, nullptr);
+  auto client = MakeClient(kDomainBusy);
+  ASSERT_TRUE(client.ok()) << client.status();
+  ASSERT_TRUE(client->WaitForServers(1, 20s).ok());
+  const jobs::JobRequest req = FrfRequest(2000);
+  SubmitOptions so;
+  so.max_chunks = 8;  // 8 chunks at once into a queue of 1: most are refused (UNAVAILABLE) first
+  so.timeout = 60s;
+  auto h = client->Submit(req, so);
+  ASSERT_TRUE(h.ok());
+  StatusOr<std::string> r = h->Wait(Clock::now() + 60s);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(*r, Reference(req));
+  uint32_t resent = 0;
+  for (const ChunkReport& c : h->chunks()) resent += c.attempts - 1;
+  EXPECT_GT(resent, 0u);
+}
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+};
+
+CliRun RunCli(const std::string& args, bool embedded) {
+  const std::string cmd =
+      std::string(embedded ? "env -u CYCLONEDDS_URI " : "") + AEROMU_CLI + " " + args + " 2>/dev/null";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+TEST(ClientIntegration, CliServerAutoJsonIdenticalToEmbedded) {
+  auto s1 = StartServer(kDomainCli, "cli-a");
+  auto s2 = StartServer(kDomainCli, "cli-b");
+  ASSERT_TRUE(s1 && s2);
+  const std::string remote = " --server auto --dds-config tests/data/cyclonedds-loopback.xml --domain " +
+                             std::to_string(kDomainCli) + " --timeout 60";
+  for (const std::string& args : {"frf " + kKth + " --speed 10 --freqs 0.5:20:0.05 --json",
+                                   "flutter " + kGoland + " --speeds 100:160:1 --theory strip --json",
+                                   "modes " + kGoland + " --json"}) {
+    const CliRun local = RunCli(args, true);
+    const CliRun dds = RunCli(args + remote, false);
+    ASSERT_EQ(local.exit_code, 0) << args;
+    ASSERT_EQ(dds.exit_code, 0) << args;
+    EXPECT_FALSE(local.out.empty());
+    EXPECT_EQ(dds.out, local.out) << args;
+  }
+  // --server ID, and a bad input named on the server path as well.
+  const CliRun one = RunCli("modes " + kGoland + " --json --server " + s2->server_id() +
+                                " --dds-config tests/data/cyclonedds-loopback.xml --domain " + std::to_string(kDomainCli),
+                            false);
+  EXPECT_EQ(one.exit_code, 0);
+  const CliRun bad = RunCli("frf " + kKth + " --speed 10 --freqs 1:2:1 --sensor nope --json" + remote, false);
+  EXPECT_NE(bad.exit_code, 0);
+}
+
+}  // namespace
+}  // namespace aeromu::client
