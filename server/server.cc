@@ -97,6 +97,20 @@ struct Job {
   bool Dispatchable() const { return cancel == CancelReason::kNone && !failure && next < parts.size(); }
 };
 
+// True if every chunk result carries the same "provenance" (solver settings,
+// aerodynamic table): only then is the merge bit-identical to the whole job.
+bool SameProvenance(const std::vector<std::string>& chunk_json) {
+  std::optional<nlohmann::json> first;
+  for (const std::string& text : chunk_json) {
+    nlohmann::json doc = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (!doc.is_object()) return false;
+    nlohmann::json p = doc.contains("provenance") ? doc["provenance"] : nlohmann::json();
+    if (!first) first = std::move(p);
+    else if (p != *first) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 Status ServerConfig::Validate() const {
@@ -581,9 +595,19 @@ struct Server::Impl {
       // message would name the point's index within the chunk).
       result = chunks > 1 ? jobs::RunJob(job.request, &cache) : *job.failure;
     } else {
-      StatusOr<std::string> merged = jobs::MergeResults(job.request, job.part_json);
+      if (chunks > 1 && !SameProvenance(job.part_json)) {
+        // The chunks ran on different aerodynamic tables (the table's k_max
+        // follows each chunk's top frequency/lowest speed), so their merge would
+        // not be the whole job's bits: compute the whole job instead.
+        spdlog::warn("client={} job={}: chunks used different solver settings; recomputing as one job",
+                     job.header.client_id, job.header.job_id);
+        result = jobs::RunJob(job.request, &cache);
+        job.part_json.assign(1, result.json);
+      }
+      StatusOr<std::string> merged = result.status.ok() ? jobs::MergeResults(job.request, job.part_json)
+                                                        : StatusOr<std::string>(result.status);
       if (merged.ok()) result.json = AddServerProvenance(*merged, config.server_id, config.threads);
-      else result.status = Status(StatusCode::kInternal, "merging chunk results: " + merged.status().message());
+      else if (result.status.ok()) result.status = Status(StatusCode::kInternal, "merging chunk results: " + merged.status().message());
     }
     if (result.status.ok() && !job.failure && cancel == CancelReason::kNone) {
       PublishProgress(job, chunks, chunks, "done");

@@ -104,11 +104,41 @@ TEST(ServerProcess, FrfThroughServerIsBitIdenticalToRunJob) {
   if (doc["provenance"].empty()) doc.erase("provenance");
   EXPECT_EQ(doc.dump(), direct.json);
 
+  // Job-level provenance from the job layer.
+  EXPECT_EQ(doc["provenance"]["theory"], "strip");
+  EXPECT_GT(doc["provenance"]["table"]["k_points"].get<int>(), 1);
+
   // It ran as several chunks, with progress up to done == total.
   const auto& progress = f.client->Progress(req.header.job_id);
   ASSERT_FALSE(progress.empty());
   EXPECT_GT(progress.back().total, 1u);
   EXPECT_EQ(progress.back().done, progress.back().total);
+  EXPECT_EQ(f.server->Stop(), 0);
+}
+
+TEST(ServerProcess, WideFrfSweepAndFlutterAreBitIdenticalToRunJob) {
+  Fixture f;
+  ASSERT_NO_FATAL_FAILURE(StartServer(7, Opts(2), &f));
+  aero::AeroTableCache cache;
+  // A sweep far above the top mode: chunks whose top frequency differs.
+  auto frf = FrfRequest(f.client->NextHeader(f.server->server_id()), 300, 0.5, 0.5);
+  wire::JobRequestValue flutter = ModesRequest(f.client->NextHeader(f.server->server_id()));
+  flutter.kind = wire::JobKind::kFlutter;
+  flutter.theory = wire::Theory::kStrip;
+  for (int i = 0; i < 60; ++i) flutter.speeds_m_s.push_back(2.0 + 0.5 * i);
+  for (const auto* req : {&frf, &flutter}) {
+    ASSERT_TRUE(f.client->Send(*req).ok());
+    auto got = f.client->WaitResult(req->header.job_id, 60s);
+    ASSERT_TRUE(got.ok()) << got.status();
+    auto direct_request = service::ToJobRequest(*req);
+    ASSERT_TRUE(direct_request.ok());
+    const jobs::JobResult direct = jobs::RunJob(*direct_request, &cache);
+    ASSERT_EQ(got->status, direct.status.code()) << got->message << " vs " << direct.status;
+    if (direct.status.ok()) {
+      EXPECT_EQ(got->result_json, service::AddServerProvenance(direct.json, f.server->server_id(), 2))
+          << wire::JobKindName(req->kind);
+    }
+  }
   EXPECT_EQ(f.server->Stop(), 0);
 }
 
