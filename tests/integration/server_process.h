@@ -26,10 +26,13 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "core/common/status.h"
 #include "idl/wire/wire.h"
+
+extern "C" char** environ;  // NOLINT
 
 namespace aeromu::testing {
 
@@ -57,6 +60,8 @@ struct ServerOptions {
   double status_period_s = 0.2;
   std::vector<std::string> extra_args;
   std::string log_file;   ///< Empty: /tmp/aeromu-server-<server_id>.log
+  std::string dds_config;  ///< Empty: the loopback config.
+  std::vector<std::pair<std::string, std::string>> env;  ///< Set in the child's environment.
 };
 
 class TestClient;
@@ -68,7 +73,7 @@ class ServerProcess {
     if (options.server_id.empty()) options.server_id = UniqueId("srv");
     if (options.log_file.empty()) options.log_file = "/tmp/aeromu-server-" + options.server_id + ".log";
     std::vector<std::string> args = {AEROMU_SERVER_BINARY,
-                                     "--dds-config", LoopbackConfigPath(),
+                                     "--dds-config", options.dds_config.empty() ? LoopbackConfigPath() : options.dds_config,
                                      "--domain", std::to_string(options.domain),
                                      "--server-id", options.server_id,
                                      "--threads", std::to_string(options.threads),
@@ -79,6 +84,17 @@ class ServerProcess {
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
+    std::vector<std::string> env_strings;
+    for (char** e = environ; e && *e; ++e) {
+      const std::string kv = *e;
+      bool overridden = false;
+      for (const auto& [k, v] : options.env) overridden |= kv.rfind(k + "=", 0) == 0;
+      if (!overridden) env_strings.push_back(kv);
+    }
+    for (const auto& [k, v] : options.env) env_strings.push_back(k + "=" + v);
+    std::vector<char*> envp;
+    for (std::string& e : env_strings) envp.push_back(e.data());
+    envp.push_back(nullptr);
     const int log_fd = ::open(options.log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (log_fd < 0) return Status(StatusCode::kInternal, "cannot open " + options.log_file);
     const pid_t pid = ::fork();
@@ -89,7 +105,7 @@ class ServerProcess {
     if (pid == 0) {  // child: only async-signal-safe calls until exec
       ::dup2(log_fd, 1);
       ::dup2(log_fd, 2);
-      ::execv(argv[0], argv.data());
+      ::execve(argv[0], argv.data(), envp.data());
       ::_exit(127);
     }
     ::close(log_fd);
@@ -159,10 +175,13 @@ class ServerProcess {
 /// Not thread-safe; one test thread uses it.
 class TestClient {
  public:
-  static StatusOr<std::unique_ptr<TestClient>> Create(int domain, std::string client_id = {}) {
+  /// `dds_config` empty: the loopback config.
+  static StatusOr<std::unique_ptr<TestClient>> Create(int domain, std::string client_id = {},
+                                                      const std::string& dds_config = {}) {
     auto c = std::unique_ptr<TestClient>(new TestClient());
     c->client_id_ = client_id.empty() ? UniqueId("client") : std::move(client_id);
-    AEROMU_ASSIGN_OR_RETURN(c->participant_, wire::Participant::Create(domain, LoopbackConfigPath()));
+    AEROMU_ASSIGN_OR_RETURN(c->participant_, wire::Participant::Create(
+                                                 domain, dds_config.empty() ? LoopbackConfigPath() : dds_config));
     AEROMU_ASSIGN_OR_RETURN(c->request_topic_, wire::Topic<wire::JobRequestValue>::Create(*c->participant_));
     AEROMU_ASSIGN_OR_RETURN(c->result_topic_, wire::Topic<wire::JobResultValue>::Create(*c->participant_));
     AEROMU_ASSIGN_OR_RETURN(c->progress_topic_, wire::Topic<wire::JobProgressValue>::Create(*c->participant_));

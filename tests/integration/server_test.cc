@@ -302,6 +302,42 @@ TEST(ServerProcess, RefusesToRunWithoutAnExplicitDdsConfig) {
   EXPECT_NE(text->find("--dds-config"), std::string::npos) << *text;
 }
 
+TEST(ServerProcess, SecureProfileAuthenticatesClientsAndRejectsOthers) {
+  // A throw-away PKI (deploy/gen-certs.sh) and deploy/cyclonedds/secure.xml, on loopback.
+  const std::string dir = "/tmp/aeromu-pki-" + std::to_string(::getpid());
+  const std::string gen = "timeout 60 " + std::string(AEROMU_SOURCE_DIR) + "/deploy/gen-certs.sh " + dir +
+                          " --domains " + std::to_string(kDomainBase + 8) + "-" + std::to_string(kDomainBase + 8) +
+                          " server client > /dev/null";
+  ASSERT_EQ(std::system(gen.c_str()), 0);
+  const std::string secure = std::string(AEROMU_SOURCE_DIR) + "/deploy/cyclonedds/secure.xml";
+  ServerOptions o = Opts(1);
+  o.domain = kDomainBase + 8;
+  o.dds_config = secure;
+  o.env = {{"AEROMU_DDS_SECURITY_DIR", dir}, {"AEROMU_DDS_IDENTITY", "server"}};
+  auto server = ServerProcess::Start(o);
+  ASSERT_TRUE(server.ok()) << server.status();
+  {  // an unauthenticated client never sees the server
+    auto plain = TestClient::Create(o.domain);
+    ASSERT_TRUE(plain.ok()) << plain.status();
+    EXPECT_FALSE((*plain)->WaitReady((*server)->server_id(), 3s).ok());
+  }
+  ::setenv("AEROMU_DDS_SECURITY_DIR", dir.c_str(), 1);  // this test's own process only
+  ::setenv("AEROMU_DDS_IDENTITY", "client", 1);
+  {
+    auto client = TestClient::Create(o.domain, {}, secure);
+    ASSERT_TRUE(client.ok()) << client.status();
+    ASSERT_TRUE((*client)->WaitReady((*server)->server_id(), 20s).ok()) << (*server)->log_file();
+    ASSERT_TRUE((*client)->WaitForServer(10s).ok());
+    const auto req = ModesRequest((*client)->NextHeader((*server)->server_id()));
+    ASSERT_TRUE((*client)->Send(req).ok());
+    auto r = (*client)->WaitResult(req.header.job_id, 20s);
+    ASSERT_TRUE(r.ok()) << r.status();
+    EXPECT_EQ(r->status, StatusCode::kOk) << r->message;
+  }
+  EXPECT_EQ((*server)->Stop(), 0);
+  (void)std::system(("rm -rf " + dir).c_str());
+}
+
 TEST(ServerProcess, KilledServerIsStoppedByItsPid) {
   Fixture f;
   ASSERT_NO_FATAL_FAILURE(StartServer(6, Opts(1), &f));
