@@ -1,0 +1,79 @@
+// mu_RS per point on the KTH lab wing's real P11 (lifting line, u = 12 m/s, near
+// the mode-2 pole): the minimal 12 x 12 form, the paper's 60 x 60, all 42
+// coefficients (42 x 42 minimal, 210 x 210 paper); and the robust flutter speed
+// end to end. Figures: docs/robust.md.
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <numbers>
+
+#include "core/aeroelastic/wing_system.h"
+#include "core/io/model_file.h"
+#include "core/robust/robust_stability.h"
+
+namespace {
+
+using namespace aeromu;
+
+const aeroelastic::WingSystem& Kth() {
+  static const aeroelastic::WingSystem ws = [] {
+    auto m = io::ReadModelFile(std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml");
+    if (!m.ok()) std::abort();
+    aeroelastic::WingSystemOptions o;
+    o.theory = aero::Theory::kLiftingLine;
+    o.min_speed_m_s = 4.0;
+    auto ws = aeroelastic::BuildWingSystem(*m, "bench", nullptr, o);
+    if (!ws.ok()) std::abort();
+    return *ws;
+  }();
+  return ws;
+}
+
+robust::UncertaintyModel Unc(bool all) {
+  const int M = Kth().system.num_modes();
+  robust::UncertaintyModel u = all ? robust::UncertaintyModel::All(M, 7) : robust::UncertaintyModel::Paper(M, 7);
+  u.alpha = 0.13;
+  return u;
+}
+
+// Args: (all coefficients?, paper realisation?)
+void BM_MuRsPoint(benchmark::State& state) {
+  const bool all = state.range(0), paper = state.range(1);
+  robust::MuRsOptions o;
+  o.realisation = paper ? robust::LftRealisation::kPaper : robust::LftRealisation::kMinimal;
+  const auto lft = robust::BuildLft(Kth().system, Unc(all), 2.0 * std::numbers::pi * 4.4, 12.0, o.realisation);
+  if (!lft.ok()) std::abort();
+  double upper = 0, lower = 0;
+  int evals = 0;
+  for (auto _ : state) {
+    auto r = mu::ComputeMu(lft->P11, lft->structure, o.mu);
+    if (!r.ok()) std::abort();
+    upper = r->upper;
+    lower = r->lower;
+    evals = r->upper_evaluations;
+  }
+  state.counters["n"] = static_cast<double>(lft->P11.rows());
+  state.counters["upper"] = upper;
+  state.counters["gap"] = (upper - lower) / lower;
+  state.counters["evals"] = evals;
+}
+BENCHMARK(BM_MuRsPoint)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond);
+
+void BM_RobustFlutterSpeed(benchmark::State& state) {
+  const robust::UncertaintyModel unc = Unc(state.range(0));
+  std::vector<double> speeds;
+  for (double u = 5.0; u <= 30.0 + 1e-9; u += 0.5) speeds.push_back(u);
+  double speed = 0;
+  int evals = 0;
+  for (auto _ : state) {
+    auto r = robust::ComputeRobustFlutterSpeed(Kth().system, unc, speeds);
+    if (!r.ok() || !r->robust_speed_upper_m_s) std::abort();
+    speed = *r->robust_speed_upper_m_s;
+    evals = r->mu_evaluations;
+  }
+  state.counters["robust_speed"] = speed;
+  state.counters["mu_evals"] = evals;
+}
+BENCHMARK(BM_RobustFlutterSpeed)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
