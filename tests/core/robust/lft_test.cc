@@ -14,9 +14,9 @@ namespace aeromu::robust {
 namespace {
 
 using testing::KthLiftingLine;
-using testing::PerturbedSystem;
+using testing::PerturbedOrDie;
 
-Eigen::VectorXcd RandomDelta(int n, unsigned seed, double radius) {
+Eigen::VectorXcd RandomDeltaForTest(int n, unsigned seed, double radius) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   Eigen::VectorXcd d(n);
@@ -69,8 +69,8 @@ TEST(CloseLft, BothRealisationsReproduceTheDirectlyPerturbedModel) {
     unc.structure = structure;
     unc.alpha = 0.3;
     unc.coefficients[4].weight = 0.5;
-    const Eigen::VectorXcd delta = RandomDelta(unc.num_parameters(), 7, 1.0);
-    const auto perturbed = PerturbedSystem(sys, unc, delta);
+    const Eigen::VectorXcd delta = RandomDeltaForTest(unc.num_parameters(), 7, 1.0);
+    const auto perturbed = PerturbedOrDie(sys, unc, delta);
     for (const double f : {2.0, 5.7}) {
       const double omega = 2.0 * std::numbers::pi * f;
       const auto direct = aeroelastic::ComputeFrf(perturbed, 14.0, {f});

@@ -10,6 +10,7 @@
 
 #include "core/aeroelastic/wing_system.h"
 #include "core/io/model_file.h"
+#include "core/robust/perturbed_system.h"
 #include "core/robust/uncertainty_model.h"
 
 namespace aeromu::robust::testing {
@@ -28,24 +29,13 @@ inline const aeroelastic::WingSystem& KthLiftingLine() {
   return ws;
 }
 
-/// The system with gamma~_mn = gamma_mn (1 + alpha w_mn delta_j) (Eq. 8), built by
-/// re-assembling A and a from the perturbed coefficients (Eqs. 6-7).
-inline aeroelastic::AeroelasticSystem PerturbedSystem(const aeroelastic::AeroelasticSystem& nominal,
+/// The directly perturbed system (core/robust/perturbed_system.h), aborting on error.
+inline aeroelastic::AeroelasticSystem PerturbedOrDie(const aeroelastic::AeroelasticSystem& nominal,
                                                       const UncertaintyModel& unc,
                                                       const Eigen::VectorXcd& delta) {
-  aeroelastic::AeroelasticSystem s = nominal;
-  const auto decomposition = nominal.decomposition;
-  s.aero = [decomposition, unc, delta](double k) -> StatusOr<aero::GeneralizedForces> {
-    AEROMU_ASSIGN_OR_RETURN(const aero::CirculationDecomposition d, decomposition(k));
-    Eigen::MatrixXcd gamma = d.gamma;
-    for (int c = 0; c < static_cast<int>(unc.coefficients.size()); ++c) {
-      const UncertainCoefficient& co = unc.coefficients[c];
-      gamma(co.m, co.n) = d.gamma(co.m, co.n) * (1.0 + unc.AlphaAt(k) * co.weight * delta(unc.ParameterOf(c)));
-    }
-    return d.Assemble(gamma);
-  };
-  s.decomposition = nullptr;
-  return s;
+  auto s = robust::PerturbedSystem(nominal, unc, delta);
+  if (!s.ok()) std::abort();
+  return *s;
 }
 
 }  // namespace aeromu::robust::testing

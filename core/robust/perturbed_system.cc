@@ -1,0 +1,37 @@
+#include "core/robust/perturbed_system.h"
+
+namespace aeromu::robust {
+
+StatusOr<aeroelastic::AeroelasticSystem> PerturbedSystem(const aeroelastic::AeroelasticSystem& nominal,
+                                                         const UncertaintyModel& unc,
+                                                         const Eigen::VectorXcd& delta) {
+  if (!nominal.decomposition)
+    return FailedPrecondition("a gamma perturbation (Eq. 8) needs lifting-line aerodynamics");
+  if (delta.size() != unc.num_parameters())
+    return InvalidArgument("delta: " + std::to_string(delta.size()) + " values given, the uncertainty has " +
+                           std::to_string(unc.num_parameters()) + " parameters");
+  if (!delta.allFinite()) return InvalidArgument("delta: values must be finite");
+  aeroelastic::AeroelasticSystem s = nominal;
+  const auto decomposition = nominal.decomposition;
+  s.aero = [decomposition, unc, delta](double k) -> StatusOr<aero::GeneralizedForces> {
+    AEROMU_ASSIGN_OR_RETURN(const aero::CirculationDecomposition d, decomposition(k));
+    Eigen::MatrixXcd gamma = d.gamma;
+    for (int c = 0; c < static_cast<int>(unc.coefficients.size()); ++c) {
+      const UncertainCoefficient& co = unc.coefficients[c];
+      // Eq. (8): gamma~ = gamma (1 + alpha w delta).
+      gamma(co.m, co.n) = d.gamma(co.m, co.n) * (1.0 + unc.AlphaAt(k) * co.weight * delta(unc.ParameterOf(c)));
+    }
+    return d.Assemble(gamma);
+  };
+  s.decomposition = [decomposition, unc, delta](double k) -> StatusOr<aero::CirculationDecomposition> {
+    AEROMU_ASSIGN_OR_RETURN(aero::CirculationDecomposition d, decomposition(k));
+    for (int c = 0; c < static_cast<int>(unc.coefficients.size()); ++c) {
+      const UncertainCoefficient& co = unc.coefficients[c];
+      d.gamma(co.m, co.n) *= 1.0 + unc.AlphaAt(k) * co.weight * delta(unc.ParameterOf(c));
+    }
+    return d;
+  };
+  return s;
+}
+
+}  // namespace aeromu::robust
