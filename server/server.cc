@@ -726,6 +726,8 @@ Status Server::Run(const std::atomic<bool>* stop, const std::atomic<bool>* abort
     }
     s.Step();
   }
+  // Refuse what arrived meanwhile (clients get "draining" rather than silence).
+  for (int i = 0; i < 2; ++i) s.Step();
   {
     std::lock_guard<std::mutex> lk(s.mu_);
     s.stop_workers_ = true;

@@ -113,6 +113,13 @@ TEST(ServerProcess, FrfThroughServerIsBitIdenticalToRunJob) {
   ASSERT_FALSE(progress.empty());
   EXPECT_GT(progress.back().total, 1u);
   EXPECT_EQ(progress.back().done, progress.back().total);
+  // The status board counts the job and the cached aerodynamic table.
+  auto st = f.client->WaitStatus(f.server->server_id(),
+                                 [](const wire::ServerStatusValue& v) { return v.jobs_completed >= 1; }, 10s);
+  ASSERT_TRUE(st.ok()) << st.status();
+  EXPECT_GE(st->cached_models, 1u);
+  EXPECT_EQ(st->threads, 2u);
+  EXPECT_EQ(st->state, wire::ServerState::kReady);
   EXPECT_EQ(f.server->Stop(), 0);
 }
 
@@ -284,6 +291,13 @@ TEST(ServerProcess, SigtermWhileAJobRunsDeliversItsResultThenExitsZero) {
   f.server->Terminate();
   ASSERT_TRUE(f.client->WaitStatus(id, [](const wire::ServerStatusValue& s) {
     return s.state == wire::ServerState::kDraining || s.state == wire::ServerState::kStopping; }, 10s).ok());
+  // A job sent while draining is refused at once.
+  const auto late = ModesRequest(f.client->NextHeader(id));
+  ASSERT_TRUE(f.client->Send(late).ok());
+  auto refused = f.client->WaitResult(late.header.job_id, 10s);
+  ASSERT_TRUE(refused.ok()) << refused.status();
+  EXPECT_EQ(refused->status, StatusCode::kUnavailable);
+  EXPECT_NE(refused->message.find("draining"), std::string::npos) << refused->message;
   auto r = f.client->WaitResult(job.header.job_id, 60s);
   ASSERT_TRUE(r.ok()) << r.status();
   EXPECT_EQ(r->status, StatusCode::kOk) << r->message;
