@@ -505,13 +505,23 @@ struct Server::Impl {
       }
       if (fresh) {
         MarkDirty();
+        // Split a skeleton without the bulky model and measured data, so that
+        // 256 chunks of a 4 MiB model do not hold 256 copies; RunChunk puts
+        // them back for the chunk it runs.
         std::vector<jobs::JobRequest> parts;
         try {
-          parts = jobs::SplitJob(job->request, ChunksFor(job->request));
+          jobs::JobRequest skeleton = job->request;
+          skeleton.model_toml.clear();
+          skeleton.measured.clear();
+          parts = jobs::SplitJob(skeleton, ChunksFor(skeleton));
         } catch (...) {
           parts.clear();
         }
-        if (parts.empty()) parts.push_back(job->request);
+        if (parts.empty()) {
+          parts.push_back(job->request);
+          parts.back().model_toml.clear();
+          parts.back().measured.clear();
+        }
         {
           std::lock_guard<std::mutex> lk(mu_);
           job->splitting = false;
@@ -546,7 +556,10 @@ struct Server::Impl {
   void RunChunk(const std::shared_ptr<Job>& job, std::size_t index) {
     jobs::JobResult r;
     try {
-      r = jobs::RunJob(job->parts[index], &cache);  // never throws; the catch is a second guard
+      jobs::JobRequest part = job->parts[index];  // parts[] is not resized while the job is held
+      part.model_toml = job->request.model_toml;
+      part.measured = job->request.measured;
+      r = jobs::RunJob(part, &cache);  // never throws; the catch is a second guard
     } catch (const std::exception& e) {
       r.status = Internal(std::string("unexpected exception: ") + e.what());
     } catch (...) {
