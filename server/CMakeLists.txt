@@ -1,7 +1,7 @@
 # Job execution shared by the server's workers and the CLI's embedded server.
-aeromu_library(NAME jobs SOURCES jobs/run_job.cc jobs/chunking.cc
-  PUBLIC_DEPS aeromu::aeroelastic aeromu::aero aeromu::common
-  PRIVATE_DEPS aeromu::io nlohmann_json::nlohmann_json)
+aeromu_library(NAME jobs SOURCES jobs/run_job.cc jobs/chunking.cc jobs/job_common.cc jobs/robust_jobs.cc
+  PUBLIC_DEPS aeromu::aeroelastic aeromu::aero aeromu::common nlohmann_json::nlohmann_json
+  PRIVATE_DEPS aeromu::robust aeromu::io)
 
 # ---- service layer (server engineer): wire <-> jobs conversions, the server,
 # and the aeromu-server executable. -----------------------------------------

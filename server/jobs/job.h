@@ -13,7 +13,7 @@
 
 namespace aeromu::jobs {
 
-enum class JobKind { kModes, kFrf, kFlutter, kMuval, kMurs, kRobust };
+enum class JobKind { kModes, kFrf, kFlutter, kMuval, kMurs, kRobust, kMu };
 const char* JobKindName(JobKind kind);
 StatusOr<JobKind> ParseJobKind(const std::string& name);
 
@@ -41,6 +41,8 @@ struct JobRequest {
   std::vector<std::string> uncertain_coefficients;  ///< Empty = paper default; {"all"} = every one.
   /// "" = paper default | "repeated-complex" | "repeated-real" | "full-complex".
   std::string uncertainty_structure;
+  /// LFT realisation for mu: "" or "minimal" (1 x 1 blocks) | "paper" (delta I_M blocks).
+  std::string lft_realisation;
 };
 
 struct JobResult {
