@@ -76,6 +76,8 @@ StatusOr<Lft> BuildLft(const aeroelastic::AeroelasticSystem& system, const Uncer
   lft.P12 = Z * Qiq + E;
   lft.P21 = C * QiB;
   lft.P22 = C * Qiq;
+  lft.Z = Z;
+  lft.X = QiB;
   std::vector<mu::Block> blocks(P, mu::Block{mu::BlockType::kRepeatedComplex, r, r});
   AEROMU_ASSIGN_OR_RETURN(lft.structure, mu::BlockStructure::FromBlocks(blocks));
   lft.omega = omega;

@@ -33,6 +33,9 @@ struct Lft {
   Eigen::MatrixXcd P21;  ///< sensors x Sum(r_j)
   Eigen::MatrixXcd P22;  ///< sensors x 1, the nominal FRF y/delta [m/rad]
   mu::BlockStructure structure;  ///< delta_j I_{r_j}, one block per uncertain parameter.
+  /// P11 = Z X with X = Q^{-1} B (Z: Sum(r_j) x M, X: M x Sum(r_j)); rank(P11) <= M.
+  Eigen::MatrixXcd Z;
+  Eigen::MatrixXcd X;
   double omega = 0.0;    ///< [rad/s]
   double speed_m_s = 0.0;
   double k = 0.0;        ///< omega b / u

@@ -1,6 +1,9 @@
 #include "core/robust/robust_stability.h"
 
+#include "core/robust/mu/low_rank_upper_bound.h"
+
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numbers>
 
@@ -10,6 +13,29 @@ namespace {
 using cd = std::complex<double>;
 constexpr double kGolden = 0.6180339887498949;
 
+// mu_RS with an optional low-rank warm start (log d of the previous frequency).
+StatusOr<mu::MuResult> MuRsAt(const aeroelastic::AeroelasticSystem& system, const UncertaintyModel& unc,
+                              double omega, double u, const MuRsOptions& options, Eigen::VectorXd* log_d) {
+  AEROMU_ASSIGN_OR_RETURN(const Lft lft, BuildLft(system, unc, omega, u, options.realisation, {}));
+  const bool low_rank = options.low_rank_upper && options.realisation == LftRealisation::kMinimal &&
+                        options.mu.compute_upper;
+  if (!low_rank) return mu::ComputeMu(lft.P11, lft.structure, options.mu);  // Eq. (14)
+  mu::MuResult r;
+  if (options.mu.compute_lower) {
+    mu::MuOptions lo = options.mu;
+    lo.compute_upper = false;
+    AEROMU_ASSIGN_OR_RETURN(r, mu::ComputeMu(lft.P11, lft.structure, lo));
+  }
+  mu::LowRankUpperBoundOptions lro;
+  if (log_d && log_d->size() == lft.P11.rows()) lro.initial_log_d = *log_d;
+  AEROMU_ASSIGN_OR_RETURN(const mu::LowRankUpperBoundResult up, mu::ComputeLowRankScalarUpperBound(lft.Z, lft.X, lro));
+  if (log_d) *log_d = up.log_d;
+  r.upper = up.bound;
+  r.upper_evaluations = up.evaluations;
+  r.relative_gap = r.lower > 0.0 ? (r.upper - r.lower) / r.lower : std::numeric_limits<double>::infinity();
+  return r;
+}
+
 struct Evaluator {
   const aeroelastic::AeroelasticSystem& system;
   const UncertaintyModel& unc;
@@ -17,16 +43,15 @@ struct Evaluator {
   double u;
   int evaluations = 0;
   mu::MuOptions mu_options = options.mu;
+  Eigen::VectorXd log_d;
 
   StatusOr<mu::MuResult> operator()(double omega) {
     ++evaluations;
-    AEROMU_ASSIGN_OR_RETURN(const mu::MuResult r, ComputeMuRs(system, unc, omega, u, [&] {
-      MuRsOptions o = options;
-      o.mu = mu_options;
-      return o;
-    }()));
+    MuRsOptions o = options;
+    o.mu = mu_options;
+    AEROMU_ASSIGN_OR_RETURN(const mu::MuResult r, MuRsAt(system, unc, omega, u, o, &log_d));
     // Warm start the next, nearby frequency from this one's scaling.
-    mu_options.initial_scaling = r.scaling;
+    if (!r.scaling.d.empty()) mu_options.initial_scaling = r.scaling;
     return r;
   }
 };
@@ -78,8 +103,7 @@ StatusOr<std::vector<cd>> PolesAt(const aeroelastic::AeroelasticSystem& system,
 
 StatusOr<mu::MuResult> ComputeMuRs(const aeroelastic::AeroelasticSystem& system, const UncertaintyModel& unc,
                                    double omega, double u, const MuRsOptions& options) {
-  AEROMU_ASSIGN_OR_RETURN(const Lft lft, BuildLft(system, unc, omega, u, options.realisation, {}));
-  return mu::ComputeMu(lft.P11, lft.structure, options.mu);  // Eq. (14)
+  return MuRsAt(system, unc, omega, u, options, nullptr);
 }
 
 StatusOr<MuRsSpeedResult> SweepMuRs(const aeroelastic::AeroelasticSystem& system, const UncertaintyModel& unc,
@@ -127,7 +151,7 @@ StatusOr<MuRsSpeedResult> SweepMuRs(const aeroelastic::AeroelasticSystem& system
   {
     MuRsOptions both = options;
     both.mu.initial_scaling.reset();
-    AEROMU_ASSIGN_OR_RETURN(const mu::MuResult r, ComputeMuRs(system, unc, out.upper.omega, u, both));
+    AEROMU_ASSIGN_OR_RETURN(const mu::MuResult r, MuRsAt(system, unc, out.upper.omega, u, both, &eval.log_d));
     ++eval.evaluations;
     out.upper.value = std::max(out.upper.value, r.upper);
     out.lower = {out.upper.omega, r.lower};
