@@ -3,6 +3,8 @@
 // a client that starts first, a sweep shared by two servers, kill -9 of one
 // server mid-sweep, cancellation, busy servers, and CLI server mode vs embedded.
 #include <array>
+#include <cstdlib>
+#include <mutex>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -31,6 +33,8 @@ constexpr int kDomainKill = 203;
 constexpr int kDomainCancel = 204;
 constexpr int kDomainCli = 205;
 constexpr int kDomainBusy = 206;
+constexpr int kDomainExample = 207;
+constexpr int kDomainNoServer = 208;
 
 const std::string kKth = std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml";
 const std::string kGoland = std::string(AEROMU_SOURCE_DIR) + "/models/goland.toml";
@@ -97,6 +101,37 @@ bool WaitFor(Pred pred, std::chrono::milliseconds timeout) {
     std::this_thread::sleep_for(10ms);
   }
   return true;
+}
+
+// docs/client.md shows this function.
+StatusOr<std::string> RunFrfOnTheServers(uint32_t domain, const std::string& model_toml) {
+  aeromu::client::ClientOptions options;
+  options.dds_config = "tests/data/cyclonedds-loopback.xml";  // empty: CYCLONEDDS_URI
+  options.domain = domain;
+  AEROMU_ASSIGN_OR_RETURN(aeromu::client::Client client, aeromu::client::Client::Create(options));
+
+  aeromu::jobs::JobRequest request;
+  request.kind = aeromu::jobs::JobKind::kFrf;
+  request.model_toml = model_toml;
+  request.speeds_m_s = {10.0};
+  for (int i = 0; i < 200; ++i) request.frequencies_hz.push_back(0.5 + 0.1 * i);
+
+  aeromu::client::SubmitOptions submit;  // target "auto": split over every live server
+  submit.timeout = std::chrono::seconds(60);
+  submit.on_progress = [](const aeromu::client::Progress& p) {
+    std::fprintf(stderr, "%llu/%llu points\n", static_cast<unsigned long long>(p.done),
+                 static_cast<unsigned long long>(p.total));
+  };
+  AEROMU_ASSIGN_OR_RETURN(aeromu::client::JobHandle job, client.Submit(request, submit));
+  return job.Wait();  // the `aeromu frf --json` document; job.Cancel() from another thread stops it
+}
+
+TEST(ClientIntegration, DocumentationExample) {
+  auto server = StartServer(kDomainExample, "example");
+  ASSERT_NE(server, nullptr);
+  StatusOr<std::string> json = RunFrfOnTheServers(kDomainExample, io::ReadTextFile(kKth).value());
+  ASSERT_TRUE(json.ok()) << json.status();
+  EXPECT_NE(json->find("\"sensors\""), std::string::npos);
 }
 
 TEST(ClientIntegration, ClientStartedBeforeServerCompletesWhenServerComesUp) {
@@ -269,6 +304,77 @@ TEST(ClientIntegration, BusyServerRepliesAreRetriedUntilDone) {
   uint32_t resent = 0;
   for (const ChunkReport& c : h->chunks()) resent += c.attempts - 1;
   EXPECT_GT(resent, 0u);
+}
+
+TEST(ClientEmbedded, SplitSweepEqualsRunJobAndProgressReachesTotal) {
+  ClientOptions o;
+  o.embedded = true;
+  o.embedded_threads = 2;
+  auto client = Client::Create(o);
+  ASSERT_TRUE(client.ok()) << client.status();
+  const jobs::JobRequest req = FrfRequest(500);
+  std::mutex mu;
+  Progress last;
+  SubmitOptions so;
+  so.max_chunks = 7;
+  so.on_progress = [&](const Progress& p) {
+    std::lock_guard<std::mutex> lock(mu);
+    last = p;
+  };
+  auto h = client->Submit(req, so);
+  ASSERT_TRUE(h.ok());
+  StatusOr<std::string> r = h->Wait(Clock::now() + 30s);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(*r, Reference(req));
+  EXPECT_EQ(h->chunks().size(), 7u);
+  std::lock_guard<std::mutex> lock(mu);
+  EXPECT_EQ(last.done, 500u);
+  EXPECT_EQ(last.total, 500u);
+  EXPECT_EQ(last.chunks_done, 7u);
+}
+
+TEST(ClientEmbedded, CancelAndErrorsAndUnknownTarget) {
+  ClientOptions o;
+  o.embedded = true;
+  o.embedded_threads = 1;
+  auto client = Client::Create(o);
+  ASSERT_TRUE(client.ok());
+  SubmitOptions so;
+  so.max_chunks = 64;
+  auto h = client->Submit(FrfRequest(20000), so);
+  ASSERT_TRUE(h.ok());
+  h->Cancel();
+  StatusOr<std::string> r = h->Wait(Clock::now() + 30s);
+  EXPECT_EQ(r.status().code(), StatusCode::kCancelled) << r.status();
+
+  jobs::JobRequest bad = FrfRequest(3);
+  bad.sensors = {"nope"};
+  auto e = client->Submit(bad);
+  ASSERT_TRUE(e.ok());
+  StatusOr<std::string> er = e->Wait(Clock::now() + 30s);
+  EXPECT_EQ(er.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(er.status().message().find("nope"), std::string::npos) << er.status();
+
+  SubmitOptions elsewhere;
+  elsewhere.target = "some-server";
+  EXPECT_EQ(client->Submit(bad, elsewhere).status().code(), StatusCode::kInvalidArgument);
+}
+
+TEST(ClientDds, NoServerTimesOutNamingTheCause) {
+  auto client = MakeClient(kDomainNoServer);
+  ASSERT_TRUE(client.ok()) << client.status();
+  SubmitOptions so;
+  so.timeout = 500ms;
+  auto h = client->Submit(FrfRequest(3), so);
+  ASSERT_TRUE(h.ok());
+  const auto t0 = Clock::now();
+  StatusOr<std::string> r = h->Wait(Clock::now() + 10s);
+  EXPECT_EQ(r.status().code(), StatusCode::kDeadlineExceeded);
+  EXPECT_NE(r.status().message().find("no live aeromu server"), std::string::npos) << r.status();
+  EXPECT_LT(Clock::now() - t0, 2s);
+  // Without any configuration the client refuses to start (never Cyclone's default).
+  unsetenv("CYCLONEDDS_URI");
+  EXPECT_EQ(Client::Create(ClientOptions{}).status().code(), StatusCode::kFailedPrecondition);
 }
 
 struct CliRun {

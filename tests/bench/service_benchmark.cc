@@ -1,0 +1,186 @@
+// Service benchmarks (docs/service-benchmarks.md): per-job DDS overhead of a
+// small job, results of 1e5 doubles, and sweep speed-up with two servers and
+// with two worker threads. Starts aeromu-server processes (loopback config,
+// own domain ids) through tests/integration/server_process.h and stops them by
+// PID. The server binary: $AEROMU_SERVER_BINARY, else <build>/server/aeromu-server
+// next to this program's build tree. Run from the repository root:
+//   build/tests/bench/service_benchmark --benchmark_repetitions=5
+#include <unistd.h>
+
+#include <climits>
+#include <cstdlib>
+#include <string>
+
+namespace aeromu_bench {
+inline std::string ServerBinary() {
+  if (const char* env = std::getenv("AEROMU_SERVER_BINARY")) return env;
+  char buf[PATH_MAX] = {0};
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  std::string self = n > 0 ? std::string(buf, static_cast<size_t>(n)) : std::string();
+  const size_t cut = self.rfind("/tests/bench/");
+  return cut == std::string::npos ? "aeromu-server" : self.substr(0, cut) + "/server/aeromu-server";
+}
+}  // namespace aeromu_bench
+#define AEROMU_SERVER_BINARY aeromu_bench::ServerBinary()
+
+#include <benchmark/benchmark.h>
+
+#include "client/client.h"
+#include "core/io/model_file.h"
+#include "server/jobs/run_job.h"
+#include "tests/integration/server_process.h"
+
+namespace {
+
+using namespace std::chrono_literals;
+using aeromu::client::Client;
+using aeromu::client::ClientOptions;
+using aeromu::client::SubmitOptions;
+using aeromu::jobs::JobRequest;
+using aeromu::testing::ServerOptions;
+using aeromu::testing::ServerProcess;
+
+const std::string kKth = std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml";
+
+JobRequest Frf(int points, double step = 0.001) {
+  JobRequest r;
+  r.kind = aeromu::jobs::JobKind::kFrf;
+  r.model_toml = aeromu::io::ReadTextFile(kKth).value();
+  r.speeds_m_s = {10.0};
+  for (int i = 0; i < points; ++i) r.frequencies_hz.push_back(0.5 + step * i);
+  return r;
+}
+
+std::vector<std::unique_ptr<ServerProcess>> StartServers(int domain, int count, int threads) {
+  std::vector<std::unique_ptr<ServerProcess>> out;
+  for (int i = 0; i < count; ++i) {
+    ServerOptions o;
+    o.domain = domain;
+    o.server_id = aeromu::testing::UniqueId("bench" + std::to_string(i));
+    o.threads = threads;
+    o.queue = 64;
+    o.cache_mb = 256;
+    auto s = ServerProcess::Start(o);
+    if (s.ok()) out.push_back(std::move(s).value());
+  }
+  return out;
+}
+
+Client MakeClient(int domain, bool embedded = false, int threads = 1) {
+  ClientOptions o;
+  o.dds_config = aeromu::testing::LoopbackConfigPath();
+  o.domain = static_cast<uint32_t>(domain);
+  o.embedded = embedded;
+  o.embedded_threads = threads;
+  return Client::Create(o).value();
+}
+
+// Submits `r` and waits; aborts the benchmark on an error.
+void RunOnce(benchmark::State& state, Client& client, const JobRequest& r, const SubmitOptions& so) {
+  auto h = client.Submit(r, so);
+  if (!h.ok()) {
+    state.SkipWithError(h.status().message().c_str());
+    return;
+  }
+  auto json = h->Wait(std::chrono::steady_clock::now() + 120s);
+  if (!json.ok()) {
+    state.SkipWithError(json.status().message().c_str());
+    return;
+  }
+  benchmark::DoNotOptimize(json->size());
+  state.counters["result_bytes"] = static_cast<double>(json->size());
+}
+
+// ---- per-job overhead: the same small job in process and over DDS -------------
+
+void BM_SmallJob_InProcess(benchmark::State& state) {
+  const JobRequest r = Frf(1);
+  aeromu::aero::AeroTableCache cache;
+  (void)aeromu::jobs::RunJob(r, &cache);  // warm the table cache, as a running server's is
+  for (auto _ : state) benchmark::DoNotOptimize(aeromu::jobs::RunJob(r, &cache).json.size());
+}
+BENCHMARK(BM_SmallJob_InProcess)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_SmallJob_Dds(benchmark::State& state) {
+  auto servers = StartServers(211, 1, 1);
+  Client client = MakeClient(211);
+  if (!client.WaitForServers(1, 20s).ok()) return state.SkipWithError("no server");
+  SubmitOptions so;
+  so.max_chunks = 1;
+  const JobRequest r = Frf(1);
+  RunOnce(state, client, r, so);  // warm: model cache, table cache, reply writers
+  for (auto _ : state) RunOnce(state, client, r, so);
+}
+BENCHMARK(BM_SmallJob_Dds)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// ---- results of 1e5 doubles: 12 500 frequencies x 4 sensors x (re, im) ----------
+
+void BM_LargeResult_InProcess(benchmark::State& state) {
+  const JobRequest r = Frf(12500);
+  aeromu::aero::AeroTableCache cache;
+  (void)aeromu::jobs::RunJob(r, &cache);
+  size_t bytes = 0;
+  for (auto _ : state) {
+    const auto res = aeromu::jobs::RunJob(r, &cache);
+    bytes = res.json.size();
+    benchmark::DoNotOptimize(bytes);
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
+}
+BENCHMARK(BM_LargeResult_InProcess)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_LargeResult_Dds(benchmark::State& state) {
+  auto servers = StartServers(212, 1, 1);
+  Client client = MakeClient(212);
+  if (!client.WaitForServers(1, 20s).ok()) return state.SkipWithError("no server");
+  SubmitOptions so;
+  so.max_chunks = 1;
+  const JobRequest r = Frf(12500);
+  RunOnce(state, client, r, so);
+  for (auto _ : state) RunOnce(state, client, r, so);
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * state.counters["result_bytes"]));
+}
+BENCHMARK(BM_LargeResult_Dds)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// ---- sweep speed-up: 1 server x 1 thread, 2 servers x 1 thread, 1 server x 2 threads
+
+// A compute-heavy sweep: lifting-line FRF of the KTH wing, 40 000 frequencies,
+// one sensor (so JSON printing and parsing weigh less against the solves).
+// Results are verified identical across configurations by the integration tests.
+JobRequest HeavySweep() {
+  JobRequest r = Frf(40000, 0.0005);
+  r.sensors = {"y1"};
+  return r;
+}
+
+void BM_Sweep_Dds(benchmark::State& state) {
+  const int servers_n = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  const int domain = 213 + servers_n * 2 + threads;
+  auto servers = StartServers(domain, servers_n, threads);
+  Client client = MakeClient(domain);
+  if (!client.WaitForServers(static_cast<size_t>(servers_n), 20s).ok()) return state.SkipWithError("no server");
+  SubmitOptions so;  // automatic: one chunk per live server
+  const JobRequest r = HeavySweep();
+  RunOnce(state, client, r, so);  // warm the servers' table caches
+  for (auto _ : state) RunOnce(state, client, r, so);
+}
+BENCHMARK(BM_Sweep_Dds)
+    ->ArgNames({"servers", "threads"})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({1, 2})
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_Sweep_Embedded(benchmark::State& state) {
+  Client client = MakeClient(0, /*embedded=*/true, static_cast<int>(state.range(0)));
+  SubmitOptions so;
+  const JobRequest r = HeavySweep();
+  RunOnce(state, client, r, so);
+  for (auto _ : state) RunOnce(state, client, r, so);
+}
+BENCHMARK(BM_Sweep_Embedded)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
