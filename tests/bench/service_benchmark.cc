@@ -32,6 +32,63 @@ inline std::string ServerBinary() {
 
 namespace {
 
+// ---- echo responder: a minimal server that answers every request with 1e5 doubles
+// in JobResult.arrays, to measure the wire and client cost of large replies
+// without the server's JSON work. The benchmark re-executes this program with
+// AEROMU_BENCH_ECHO_DOMAIN set; it then runs the responder (bounded, 120 s)
+// before main() and exits.
+constexpr size_t kEchoDoubles = 100000;
+
+int RunEchoResponderIfAsked() {
+  const char* dom = std::getenv("AEROMU_BENCH_ECHO_DOMAIN");
+  if (!dom) return 0;
+  using namespace aeromu::wire;
+  const int domain = std::atoi(dom);
+  auto p = Participant::Create(domain, aeromu::testing::LoopbackConfigPath());
+  if (!p.ok()) _exit(3);
+  auto req_t = Topic<JobRequestValue>::Create(*p).value();
+  auto res_t = Topic<JobResultValue>::Create(*p).value();
+  auto st_t = Topic<ServerStatusValue>::Create(*p).value();
+  auto requests = Reader<JobRequestValue>::Create(*p, req_t, JobRequestReaderQos()).value();
+  auto status = Writer<ServerStatusValue>::Create(*p, st_t, ServerStatusWriterQos()).value();
+  ServerStatusValue board;
+  board.server_id = "echo";
+  board.state = ServerState::kReady;
+  board.threads = 1;
+  (void)status.Write(board);
+  JobResultValue reply;
+  reply.server_id = "echo";
+  reply.result_json = "{}";
+  const char* nd = std::getenv("AEROMU_BENCH_ECHO_DOUBLES");
+  const size_t n = nd ? static_cast<size_t>(std::atol(nd)) : kEchoDoubles;
+  if (n > 0)
+    reply.arrays.push_back(NamedArrayValue{"data", static_cast<uint32_t>(n), 1, std::vector<double>(n, 0.5)});
+  std::map<std::string, std::pair<Publisher, Writer<JobResultValue>>> out;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < end) {
+    auto got = requests.Take(16);
+    if (!got.ok() || got->empty()) {
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+      continue;
+    }
+    for (const auto& s : *got) {
+      if (!s.valid() || s.info.instance_state != DDS_IST_ALIVE) continue;
+      auto it = out.find(s.value.header.client_id);
+      if (it == out.end()) {
+        auto pub = Publisher::Create(*p, PartitionQos(ClientPartition(s.value.header.client_id))).value();
+        auto w = Writer<JobResultValue>::Create(pub, res_t, JobResultQos()).value();
+        (void)w.WaitForReaders(1, std::chrono::seconds(2));
+        it = out.emplace(s.value.header.client_id, std::make_pair(std::move(pub), std::move(w))).first;
+      }
+      reply.header = s.value.header;
+      reply.chunk = s.value.chunk;
+      (void)it->second.second.Write(reply);
+    }
+  }
+  _exit(0);
+}
+const int kEchoResponder = RunEchoResponderIfAsked();
+
 using namespace std::chrono_literals;
 using aeromu::client::Client;
 using aeromu::client::ClientOptions;
@@ -141,6 +198,39 @@ void BM_LargeResult_Dds(benchmark::State& state) {
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * state.counters["result_bytes"]));
 }
 BENCHMARK(BM_LargeResult_Dds)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Pure request/reply cost through the client library, without any computing:
+// the echo responder answers with `doubles` doubles (0: the per-job overhead;
+// 1e5: 800 kB replies).
+void BM_EchoReply_Dds(benchmark::State& state) {
+  const size_t doubles = static_cast<size_t>(state.range(0));
+  const int kDomain = doubles == 0 ? 219 : 220;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setenv("AEROMU_BENCH_ECHO_DOMAIN", std::to_string(kDomain).c_str(), 1);
+    setenv("AEROMU_BENCH_ECHO_DOUBLES", std::to_string(doubles).c_str(), 1);
+    char* argv[] = {const_cast<char*>("/proc/self/exe"), nullptr};
+    execv("/proc/self/exe", argv);
+    _exit(127);
+  }
+  {
+    Client client = MakeClient(kDomain);
+    if (!client.WaitForServers(1, 20s).ok()) {
+      state.SkipWithError("no echo responder");
+    } else {
+      SubmitOptions so;
+      so.target = "echo";
+      const JobRequest r = Frf(1);
+      RunOnce(state, client, r, so);
+      for (auto _ : state) RunOnce(state, client, r, so);
+      state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * doubles * sizeof(double)));
+    }
+  }
+  kill(pid, SIGTERM);
+  int st = 0;
+  waitpid(pid, &st, 0);
+}
+BENCHMARK(BM_EchoReply_Dds)->ArgName("doubles")->Arg(0)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // ---- sweep speed-up: 1 server x 1 thread, 2 servers x 1 thread, 1 server x 2 threads
 
