@@ -17,8 +17,7 @@ constexpr double kGolden = 0.6180339887498949;
 StatusOr<mu::MuResult> MuRsAt(const aeroelastic::AeroelasticSystem& system, const UncertaintyModel& unc,
                               double omega, double u, const MuRsOptions& options, Eigen::VectorXd* log_d) {
   AEROMU_ASSIGN_OR_RETURN(const Lft lft, BuildLft(system, unc, omega, u, options.realisation, {}));
-  const bool low_rank = options.low_rank_upper && options.realisation == LftRealisation::kMinimal &&
-                        options.mu.compute_upper;
+  const bool low_rank = options.low_rank_upper && options.mu.compute_upper;
   if (!low_rank) return mu::ComputeMu(lft.P11, lft.structure, options.mu);  // Eq. (14)
   mu::MuResult r;
   if (options.mu.compute_lower) {
@@ -27,9 +26,12 @@ StatusOr<mu::MuResult> MuRsAt(const aeroelastic::AeroelasticSystem& system, cons
     AEROMU_ASSIGN_OR_RETURN(r, mu::ComputeMu(lft.P11, lft.structure, lo));
   }
   mu::LowRankUpperBoundOptions lro;
-  if (log_d && log_d->size() == lft.P11.rows()) lro.initial_log_d = *log_d;
-  AEROMU_ASSIGN_OR_RETURN(const mu::LowRankUpperBoundResult up, mu::ComputeLowRankScalarUpperBound(lft.Z, lft.X, lro));
-  if (log_d) *log_d = up.log_d;
+  if (log_d && log_d->size() > 0) lro.initial_parameters = *log_d;
+  std::vector<int> sizes;
+  for (const mu::Block& b : lft.structure.blocks()) sizes.push_back(b.rows);
+  AEROMU_ASSIGN_OR_RETURN(const mu::LowRankUpperBoundResult up,
+                          mu::ComputeLowRankUpperBound(lft.Z, lft.X, sizes, lro));
+  if (log_d) *log_d = up.parameters;
   r.upper = up.bound;
   r.upper_evaluations = up.evaluations;
   r.relative_gap = r.lower > 0.0 ? (r.upper - r.lower) / r.lower : std::numeric_limits<double>::infinity();

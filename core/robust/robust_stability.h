@@ -25,8 +25,9 @@ struct MuRsOptions {
   int peaks_refined = 2;         ///< Poles whose peak is refined (largest mu at the pole first).
   int grid_points = 0;           ///< Extra uniform frequency points over (0, omega_max] (0: poles only).
   double omega_max = 0.0;        ///< [rad/s]; 0 = 1.5 x the top in-vacuum frequency.
-  /// Minimal realisation: compute the upper bound on the rank-<=M factors of
-  /// P11 (mu/low_rank_upper_bound.h) instead of the general engine.
+  /// Compute the upper bound on the rank-<=M factors P11 = Z X
+  /// (mu/low_rank_upper_bound.h) instead of the general engine (same quantity:
+  /// inf over the same D of sigma_max(D P11 D^-1)).
   bool low_rank_upper = true;
 };
 

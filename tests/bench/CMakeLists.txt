@@ -15,3 +15,10 @@ foreach(_b ${_benches})
   endforeach()
   target_compile_definitions(${_name} PRIVATE AEROMU_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The mu benchmarks compare with SLICOT AB13MD (Debian libslicot-dev, Fortran).
+foreach(_b mu_benchmark robust_benchmark)
+  if(TARGET ${_b})
+    target_link_libraries(${_b} PRIVATE slicot lapack blas gfortran)
+  endif()
+endforeach()

@@ -9,7 +9,13 @@
 
 #include "core/aeroelastic/wing_system.h"
 #include "core/io/model_file.h"
+#include "core/robust/mu/low_rank_upper_bound.h"
 #include "core/robust/robust_stability.h"
+
+extern "C" void ab13md_(const char* fact, const int* n, std::complex<double>* z, const int* ldz,
+                        const int* m, const int* nblock, const int* itype, double* x, double* bound,
+                        double* d, double* g, int* iwork, double* dwork, const int* ldwork,
+                        std::complex<double>* zwork, const int* lzwork, int* info, size_t fact_len);
 
 namespace {
 
@@ -58,6 +64,68 @@ void BM_MuRsPoint(benchmark::State& state) {
   state.counters["evals"] = evals;
 }
 BENCHMARK(BM_MuRsPoint)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond);
+
+// The paper's 60 x 60 P11 (12 blocks delta_j I_5) at the point above: the low-rank
+// full-D upper bound vs SLICOT AB13MD on the same matrix (AB13MD takes delta I_5 only
+// as a full 5 x 5 block, its closest structure).
+robust::Lft Paper60() {
+  auto lft = robust::BuildLft(Kth().system, Unc(false), 2.0 * std::numbers::pi * 4.4, 12.0,
+                              robust::LftRealisation::kPaper);
+  if (!lft.ok()) std::abort();
+  return *lft;
+}
+
+void BM_Paper60LowRankUpper(benchmark::State& state) {
+  const robust::Lft lft = Paper60();
+  double bound = 0;
+  int evals = 0, iters = 0;
+  mu::LowRankUpperBoundOptions o;
+  o.relative_tolerance = state.range(0) ? 1e-9 : 1e-6;
+  for (auto _ : state) {
+    auto r = mu::ComputeLowRankUpperBound(lft.Z, lft.X, std::vector<int>(12, 5), o);
+    if (!r.ok()) std::abort();
+    bound = r->bound;
+    evals = r->evaluations;
+    iters = r->iterations;
+  }
+  state.counters["upper"] = bound;
+  state.counters["evals"] = evals;
+  state.counters["iters"] = iters;
+}
+BENCHMARK(BM_Paper60LowRankUpper)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_Paper60GeneralEngineUpper(benchmark::State& state) {
+  const robust::Lft lft = Paper60();
+  double bound = 0;
+  for (auto _ : state) {
+    auto r = mu::ComputeMuUpperBound(lft.P11, lft.structure);
+    if (!r.ok()) std::abort();
+    bound = r->bound;
+  }
+  state.counters["upper"] = bound;
+}
+BENCHMARK(BM_Paper60GeneralEngineUpper)->Unit(benchmark::kMillisecond);
+
+void BM_Paper60Ab13md(benchmark::State& state) {
+  const robust::Lft lft = Paper60();
+  const int m = 12, n = 60;
+  std::vector<int> nblock(m, 5), itype(m, 2), iwork(std::max(4 * m - 2, n) + 8);
+  std::vector<double> x(m), d(n), g(n);
+  const int ldwork = 2 * n * n * m - n * n + 9 * m * m + n * m + 11 * n + 33 * m + 100;
+  const int lzwork = 6 * n * n * m + 12 * n * n + 6 * m + 6 * n + 100;
+  std::vector<double> dwork(ldwork);
+  std::vector<std::complex<double>> zwork(lzwork);
+  double bound = 0;
+  int info = 0;
+  for (auto _ : state) {
+    Eigen::MatrixXcd z = lft.P11;
+    ab13md_("N", &n, z.data(), &n, &m, nblock.data(), itype.data(), x.data(), &bound, d.data(), g.data(),
+            iwork.data(), dwork.data(), &ldwork, zwork.data(), &lzwork, &info, 1);
+  }
+  state.counters["upper"] = bound;
+  state.counters["info"] = info;
+}
+BENCHMARK(BM_Paper60Ab13md)->Unit(benchmark::kMillisecond);
 
 void BM_RobustFlutterSpeed(benchmark::State& state) {
   const robust::UncertaintyModel unc = Unc(state.range(0));

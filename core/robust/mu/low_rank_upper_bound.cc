@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -11,83 +10,132 @@ namespace {
 
 using cd = std::complex<double>;
 
+struct Problem {
+  std::vector<Eigen::MatrixXcd> U;  // U_j: s_j x r
+  std::vector<Eigen::MatrixXcd> V;  // V_j: r x s_j
+  std::vector<int> size;            // s_j
+  std::vector<int> offset;          // first parameter of block j
+  int num_parameters = 0;
+};
+
+// Parameters of block j (s x s lower triangular L): s log-diagonals, then
+// (re, im) of each strictly lower entry.
+int ParametersOf(int s) { return s + s * (s - 1); }
+
+Eigen::MatrixXcd Unpack(const Eigen::VectorXd& x, int offset, int s) {
+  Eigen::MatrixXcd L = Eigen::MatrixXcd::Zero(s, s);
+  int k = offset;
+  for (int i = 0; i < s; ++i) L(i, i) = std::exp(x(k++));
+  for (int i = 0; i < s; ++i)
+    for (int c = 0; c < i; ++c) {
+      L(i, c) = cd(x(k), x(k + 1));
+      k += 2;
+    }
+  return L;
+}
+
 struct Eval {
   double lambda = 0.0;
   Eigen::VectorXd grad;
+  bool ok = true;
 };
 
-// lambda_max(G H) and its gradient in x over the active indices.
-Eval Evaluate(const Eigen::MatrixXcd& U, const Eigen::MatrixXcd& V, const Eigen::VectorXd& x) {
-  const int n = static_cast<int>(x.size());
-  const int r = static_cast<int>(U.cols());
+Eval Evaluate(const Problem& P, const Eigen::VectorXd& x, bool with_gradient) {
+  const int r = static_cast<int>(P.U.front().cols());
+  const int nb = static_cast<int>(P.U.size());
   Eigen::MatrixXcd G = Eigen::MatrixXcd::Zero(r, r), H = Eigen::MatrixXcd::Zero(r, r);
-  Eigen::VectorXd d2(n);
-  for (int i = 0; i < n; ++i) {
-    d2(i) = std::exp(2.0 * x(i));
-    G.noalias() += d2(i) * U.row(i).adjoint() * U.row(i);
-    H.noalias() += (1.0 / d2(i)) * V.col(i) * V.col(i).adjoint();
+  std::vector<Eigen::MatrixXcd> L(nb), SinvVh(nb);
+  for (int j = 0; j < nb; ++j) {
+    L[j] = Unpack(x, P.offset[j], P.size[j]);
+    const Eigen::MatrixXcd LhU = L[j].adjoint() * P.U[j];  // D_j U_j
+    G.noalias() += LhU.adjoint() * LhU;
+    // S_j^{-1} V_j^H = L_j^{-H} L_j^{-1} V_j^H.
+    const Eigen::MatrixXcd W = L[j].triangularView<Eigen::Lower>().solve(P.V[j].adjoint());
+    SinvVh[j] = L[j].adjoint().triangularView<Eigen::Upper>().solve(W);
+    H.noalias() += W.adjoint() * W;
   }
-  // G is positive definite when U has full column rank (the caller ensures it).
-  const Eigen::LLT<Eigen::MatrixXcd> llt(G);
-  const Eigen::MatrixXcd L = llt.matrixL();
-  const Eigen::MatrixXcd S = L.adjoint() * H * L;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(S);
   Eval e;
+  const Eigen::LLT<Eigen::MatrixXcd> llt(G);
+  if (llt.info() != Eigen::Success) {
+    e.ok = false;
+    return e;
+  }
+  const Eigen::MatrixXcd LG = llt.matrixL();
+  const Eigen::MatrixXcd S = LG.adjoint() * H * LG;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(S);
   e.lambda = es.eigenvalues()(r - 1);
-  const Eigen::VectorXcd p = L * es.eigenvectors().col(r - 1);
+  if (!with_gradient) return e;
+  const Eigen::VectorXcd p = LG * es.eigenvectors().col(r - 1);
   const Eigen::VectorXcd Hp = H * p;
-  e.grad.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const double a = std::norm(U.row(i).dot(Hp.conjugate()) );  // |u_i H p|^2 (row times column)
-    const double b = std::norm(V.col(i).dot(p));                 // |v_i^H p|^2
-    e.grad(i) = e.lambda > 0.0 ? 2.0 * (d2(i) * a - e.lambda * b / d2(i)) / e.lambda : 0.0;
+  e.grad = Eigen::VectorXd::Zero(P.num_parameters);
+  for (int j = 0; j < nb; ++j) {
+    const Eigen::VectorXcd a = P.U[j] * Hp;
+    const Eigen::VectorXcd b = SinvVh[j] * p;
+    const Eigen::MatrixXcd Ghat = (a * a.adjoint() - e.lambda * b * b.adjoint()) / e.lambda;
+    const Eigen::MatrixXcd E = Ghat * L[j];  // d lambda = 2 Re sum conj(E) dL
+    const int s = P.size[j];
+    int k = P.offset[j];
+    for (int i = 0; i < s; ++i) e.grad(k++) = 2.0 * E(i, i).real() * L[j](i, i).real();
+    for (int i = 0; i < s; ++i)
+      for (int c = 0; c < i; ++c) {
+        e.grad(k) = 2.0 * E(i, c).real();
+        e.grad(k + 1) = 2.0 * E(i, c).imag();
+        k += 2;
+      }
   }
   return e;
 }
 
 }  // namespace
 
-StatusOr<LowRankUpperBoundResult> ComputeLowRankScalarUpperBound(const Eigen::MatrixXcd& U_in,
-                                                                 const Eigen::MatrixXcd& V_in,
-                                                                 const LowRankUpperBoundOptions& options) {
+StatusOr<LowRankUpperBoundResult> ComputeLowRankUpperBound(const Eigen::MatrixXcd& U_in,
+                                                           const Eigen::MatrixXcd& V_in,
+                                                           const std::vector<int>& block_sizes_in,
+                                                           const LowRankUpperBoundOptions& options) {
   const int n = static_cast<int>(U_in.rows());
   if (V_in.cols() != n || V_in.rows() != U_in.cols())
     return InvalidArgument("low-rank mu: U is n x r and V must be r x n");
   if (!U_in.allFinite() || !V_in.allFinite()) return InvalidArgument("low-rank mu: U, V must be finite");
-  LowRankUpperBoundResult out;
-  // Rows of M that vanish (u_i = 0) do not constrain Delta_i: d_i -> infinity
-  // removes column i as well. The active set keeps the rest.
-  std::vector<int> active;
-  for (int i = 0; i < n; ++i)
-    if (U_in.row(i).squaredNorm() > 0.0) active.push_back(i);
-  constexpr double kInactiveLogD = 40.0;  // d = e^40: column i scaled by 4e-18
-  out.log_d = Eigen::VectorXd::Constant(n, kInactiveLogD);
-  if (active.empty()) {
-    out.bound = 0.0;
-    return out;
+  std::vector<int> sizes = block_sizes_in;
+  if (sizes.empty()) sizes.assign(n, 1);
+  int total = 0;
+  for (std::size_t j = 0; j < sizes.size(); ++j) {
+    if (sizes[j] < 1) return InvalidArgument("low-rank mu: block_sizes[" + std::to_string(j) + "] must be >= 1");
+    total += sizes[j];
   }
-  const int na = static_cast<int>(active.size());
-  // Compress U's columns to an orthonormal basis of its range (full column rank).
-  Eigen::MatrixXcd Ua(na, U_in.cols()), Va(V_in.rows(), na);
-  for (int a = 0; a < na; ++a) {
-    Ua.row(a) = U_in.row(active[a]);
-    Va.col(a) = V_in.col(active[a]);
-  }
-  Eigen::ColPivHouseholderQR<Eigen::MatrixXcd> qr(Ua.adjoint());  // range of U^H
-  const int r = static_cast<int>(qr.rank());
-  // U_a = (U_a W) W^H with W the first r columns of Q: M_a = (U_a W)(W^H V_a).
-  const Eigen::MatrixXcd W = Eigen::MatrixXcd(qr.householderQ()).leftCols(r);
-  const Eigen::MatrixXcd U = Ua * W;
-  const Eigen::MatrixXcd V = W.adjoint() * Va;
+  if (total != n) return InvalidArgument("low-rank mu: block sizes sum to " + std::to_string(total) + ", M has " + std::to_string(n) + " rows");
 
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(na);
-  if (options.initial_log_d && options.initial_log_d->size() == n)
-    for (int a = 0; a < na; ++a) x(a) = std::clamp((*options.initial_log_d)(active[a]), -30.0, 30.0);
-  out.unscaled = std::sqrt(std::max(0.0, Evaluate(U, V, Eigen::VectorXd::Zero(na)).lambda));
-  Eval e = Evaluate(U, V, x);
+  // Compress the inner dimension to rank(U) (an orthonormal basis W of U's row
+  // space: U V = (U W)(W^H V)), and drop blocks whose rows of M vanish: they do
+  // not constrain Delta (D_j -> infinity removes their columns too).
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXcd> qr(U_in.adjoint());
+  const int r = static_cast<int>(qr.rank());
+  LowRankUpperBoundResult out;
+  out.L.assign(sizes.size(), Eigen::MatrixXcd());
+  if (r == 0) return out;
+  const Eigen::MatrixXcd W = Eigen::MatrixXcd(qr.householderQ()).leftCols(r);
+  const Eigen::MatrixXcd U = U_in * W, V = W.adjoint() * V_in;
+  Problem P;
+  std::vector<int> kept;
+  for (int j = 0, o = 0; j < static_cast<int>(sizes.size()); o += sizes[j], ++j) {
+    if (U.middleRows(o, sizes[j]).norm() == 0.0) continue;
+    kept.push_back(j);
+    P.U.push_back(U.middleRows(o, sizes[j]));
+    P.V.push_back(V.middleCols(o, sizes[j]));
+    P.size.push_back(sizes[j]);
+    P.offset.push_back(P.num_parameters);
+    P.num_parameters += ParametersOf(sizes[j]);
+  }
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(P.num_parameters);
+  out.unscaled = std::sqrt(std::max(0.0, Evaluate(P, x, false).lambda));
+  if (options.initial_parameters && options.initial_parameters->size() == P.num_parameters) {
+    const Eigen::VectorXd& x0 = *options.initial_parameters;
+    if (x0.allFinite() && Evaluate(P, x0, false).lambda < out.unscaled * out.unscaled) x = x0;
+  }
+  Eval e = Evaluate(P, x, true);
   ++out.evaluations;
-  // BFGS with Armijo backtracking (n is small: the dense inverse Hessian is cheap).
-  Eigen::MatrixXd Hinv = Eigen::MatrixXd::Identity(na, na);
+  // BFGS with Armijo backtracking (the parameter count is modest: dense inverse Hessian).
+  Eigen::MatrixXd Hinv = Eigen::MatrixXd::Identity(P.num_parameters, P.num_parameters);
   for (int it = 0; it < options.max_iterations; ++it) {
     out.iterations = it + 1;
     Eigen::VectorXd dir = -Hinv * e.grad;
@@ -101,9 +149,9 @@ StatusOr<LowRankUpperBoundResult> ComputeLowRankScalarUpperBound(const Eigen::Ma
     bool accepted = false;
     for (int ls = 0; ls < 40; ++ls) {
       x_new = x + t * dir;
-      trial = Evaluate(U, V, x_new);
+      trial = Evaluate(P, x_new, true);
       ++out.evaluations;
-      if (trial.lambda <= e.lambda + 1e-4 * t * dir.dot(e.grad)) {
+      if (trial.ok && trial.lambda <= e.lambda + 1e-4 * t * dir.dot(e.grad)) {
         accepted = true;
         break;
       }
@@ -121,10 +169,10 @@ StatusOr<LowRankUpperBoundResult> ComputeLowRankScalarUpperBound(const Eigen::Ma
     }
     if (improvement < options.relative_tolerance || e.grad.norm() < 1e-12) break;
   }
-  // Certificate: sigma_max(D M D^{-1}) at the returned d, through the exact r x r
-  // identity (recomputed, not the optimiser's value).
-  for (int a = 0; a < na; ++a) out.log_d(active[a]) = x(a);
-  out.bound = std::sqrt(std::max(0.0, Evaluate(U, V, x).lambda));
+  // Certificate: recompute at the returned D = blkdiag(L_j^H) (exact r x r identity).
+  out.bound = std::sqrt(std::max(0.0, Evaluate(P, x, false).lambda));
+  out.parameters = x;
+  for (std::size_t q = 0; q < kept.size(); ++q) out.L[kept[q]] = Unpack(x, P.offset[q], P.size[q]);
   return out;
 }
 

@@ -26,10 +26,12 @@ TEST(LowRankUpperBound, MatchesTheGeneralEngineAndIsCertified) {
     Eigen::MatrixXcd U = Random(n, r, rng), V = Random(r, n, rng);
     U.row(n - 1).setZero();  // a vanishing row (the flap rows of P11)
     const Eigen::MatrixXcd M = U * V;
-    const auto lr = ComputeLowRankScalarUpperBound(U, V);
+    const auto lr = ComputeLowRankUpperBound(U, V);
     ASSERT_TRUE(lr.ok()) << lr.status();
     // Certificate on the full matrix (1e-9 relative).
-    const Eigen::VectorXd d = lr->log_d.array().exp();
+    Eigen::VectorXd d = Eigen::VectorXd::Constant(n, 1e20);  // vanished row: D_j -> infinity
+    for (int i = 0; i < n; ++i)
+      if (lr->L[i].size()) d(i) = lr->L[i](0, 0).real();
     const double full = Eigen::JacobiSVD<Eigen::MatrixXcd>(d.asDiagonal() * M * d.cwiseInverse().asDiagonal())
                             .singularValues()(0);
     EXPECT_NEAR(lr->bound, full, 1e-9 * full);
@@ -50,9 +52,29 @@ TEST(LowRankUpperBound, RankOneIsExact) {
   Eigen::MatrixXcd U(3, 1), V(1, 3);
   U << 1.0, std::complex<double>(0, 2), -0.5;
   V << 3.0, -1.0, std::complex<double>(0.5, 0.5);
-  const auto lr = ComputeLowRankScalarUpperBound(U, V);
+  const auto lr = ComputeLowRankUpperBound(U, V);
   ASSERT_TRUE(lr.ok());
   EXPECT_NEAR(lr->bound, 3.0 + 2.0 + 0.5 * std::sqrt(0.5), 1e-6);
+}
+
+TEST(LowRankUpperBound, RepeatedBlocksWithFullDMatchTheEngine) {
+  // Repeated scalar blocks delta_j I_s with full Hermitian D_j: the same infimum as the
+  // general engine (docs/mu.md), certified on the full matrix with D = blkdiag(L_j^H).
+  std::mt19937 rng(7);
+  const int r = 3, s = 3, nb = 4, n = s * nb;
+  const Eigen::MatrixXcd U = Random(n, r, rng), V = Random(r, n, rng), M = U * V;
+  const auto lr = ComputeLowRankUpperBound(U, V, std::vector<int>(nb, s));
+  ASSERT_TRUE(lr.ok()) << lr.status();
+  Eigen::MatrixXcd D = Eigen::MatrixXcd::Zero(n, n);
+  for (int j = 0; j < nb; ++j) D.block(j * s, j * s, s, s) = lr->L[j].adjoint();
+  const double full = Eigen::JacobiSVD<Eigen::MatrixXcd>(D * M * D.inverse()).singularValues()(0);
+  EXPECT_NEAR(lr->bound, full, 1e-8 * full);
+  const auto st = BlockStructure::FromMussv(std::vector<std::array<int, 2>>(nb, {s, 0}));
+  ASSERT_TRUE(st.ok());
+  const auto ref = ComputeMu(M, *st);
+  ASSERT_TRUE(ref.ok());
+  EXPECT_LE(lr->bound, ref->upper * (1.0 + 1e-4));
+  EXPECT_GE(lr->bound, ref->lower * (1.0 - 1e-9));
 }
 
 }  // namespace
