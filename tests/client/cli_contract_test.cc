@@ -2,6 +2,7 @@
 // binary: JSON fields, exit codes, and published reference values.
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <numbers>
 #include <string>
 
@@ -98,6 +99,32 @@ TEST(CliContract, BadInputNamesTheField) {
   r = RunCli("frf " + kKth + " --speed 10 --freqs 0:1e9:1 --json");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.err.find("limit"), std::string::npos) << r.err;
+}
+
+TEST(CliContract, ServerModeErrorsNameTheInput) {
+  unsetenv("CYCLONEDDS_URI");  // a fresh machine
+  // No configuration at all: refuses to start (never Cyclone's built-in default).
+  CliRun r = RunCli("modes " + kGoland + " --server auto");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("--dds-config"), std::string::npos) << r.err;
+  r = RunCli("modes " + kGoland + " --server auto --dds-config /nonexistent/dds.xml");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("/nonexistent/dds.xml"), std::string::npos) << r.err;
+  // No server on the domain: a bounded wait, then an error naming the target.
+  r = RunCli("modes " + kGoland + " --server nosuch --dds-config " + std::string(AEROMU_SOURCE_DIR) +
+             "/tests/data/cyclonedds-loopback.xml --domain 209 --timeout 0.5");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("nosuch"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+}
+
+TEST(CliContract, EmbeddedChunkingDoesNotChangeTheOutput) {
+  const std::string args = "frf " + kKth + " --speed 10 --freqs 0.5:5:0.05 --json";
+  const CliRun whole = RunCli(args + " --chunks 1");
+  const CliRun split = RunCli(args + " --chunks 7");
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  ASSERT_EQ(split.exit_code, 0) << split.err;
+  EXPECT_EQ(whole.out, split.out);
 }
 
 }  // namespace
