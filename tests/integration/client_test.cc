@@ -355,6 +355,21 @@ TEST(ClientEmbedded, CancelAndErrorsAndUnknownTarget) {
   EXPECT_EQ(er.status().code(), StatusCode::kInvalidArgument);
   EXPECT_NE(er.status().message().find("nope"), std::string::npos) << er.status();
 
+  // A wire request (header and chunk are the client's business) runs the same job.
+  const jobs::JobRequest small = FrfRequest(5);
+  wire::JobRequestValue value;
+  value.kind = wire::JobKind::kFrf;
+  value.model_document = small.model_toml;
+  value.speeds_m_s = small.speeds_m_s;
+  value.frequencies_hz = small.frequencies_hz;
+  auto w = client->Submit(value);
+  ASSERT_TRUE(w.ok()) << w.status();
+  StatusOr<std::string> wr = w->Wait(Clock::now() + 30s);
+  ASSERT_TRUE(wr.ok()) << wr.status();
+  EXPECT_EQ(*wr, Reference(small));
+  value.theory = static_cast<wire::Theory>(99);  // not representable: refused at Submit
+  EXPECT_EQ(client->Submit(value).status().code(), StatusCode::kInvalidArgument);
+
   SubmitOptions elsewhere;
   elsewhere.target = "some-server";
   EXPECT_EQ(client->Submit(bad, elsewhere).status().code(), StatusCode::kInvalidArgument);
