@@ -17,8 +17,7 @@ StatusOr<jobs::JobKind> ToJobKind(wire::JobKind kind) {
     case wire::JobKind::kMuval: return jobs::JobKind::kMuval;
     case wire::JobKind::kMurs: return jobs::JobKind::kMurs;
     case wire::JobKind::kRobust: return jobs::JobKind::kRobust;
-    case wire::JobKind::kMu:
-      return InvalidArgument("JobRequest.kind: JOB_MU is not supported by this server's job layer");
+    case wire::JobKind::kMu: return jobs::JobKind::kMu;
   }
   return InvalidArgument("JobRequest.kind: unknown value " + EnumValue(static_cast<int>(kind)));
 }
@@ -31,6 +30,7 @@ wire::JobKind ToWireKind(jobs::JobKind kind) {
     case jobs::JobKind::kMuval: return wire::JobKind::kMuval;
     case jobs::JobKind::kMurs: return wire::JobKind::kMurs;
     case jobs::JobKind::kRobust: return wire::JobKind::kRobust;
+    case jobs::JobKind::kMu: return wire::JobKind::kMu;
   }
   return wire::JobKind::kModes;  // unreachable for valid enum values
 }

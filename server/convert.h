@@ -7,7 +7,7 @@
 // kInvalidArgument naming the field ("JobRequest.kind: ...").
 //
 // Field map (wire JobRequestValue <-> jobs::JobRequest):
-//   kind                      <-> kind (wire JOB_MU has no job-layer kind: kInvalidArgument)
+//   kind                      <-> kind (one to one; a value outside the enum: kInvalidArgument)
 //   model_document            <-> model_toml
 //   model_hash                <-> model_hash
 //   speeds_m_s, frequencies_hz, sensors, measured <-> same
@@ -18,6 +18,7 @@
 //   uncertainty.alpha (0 = not given) <-> alpha (0 -> the job default 1.0)
 //   header, chunk             :  not in jobs::JobRequest; passed separately
 //   (jobs) model_source       :  not on the wire; set to "model_document"
+//   (jobs) lft_realisation    :  not on the wire (no IDL field yet); "" = the default
 #pragma once
 
 #include <string>

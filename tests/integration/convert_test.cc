@@ -52,7 +52,8 @@ TEST(Convert, RequestRoundTripKeepsEveryField) {
 
 TEST(Convert, EveryKindTheoryAndStructureMapsBothWays) {
   for (jobs::JobKind k : {jobs::JobKind::kModes, jobs::JobKind::kFrf, jobs::JobKind::kFlutter,
-                          jobs::JobKind::kMuval, jobs::JobKind::kMurs, jobs::JobKind::kRobust}) {
+                          jobs::JobKind::kMuval, jobs::JobKind::kMurs, jobs::JobKind::kRobust,
+                          jobs::JobKind::kMu}) {
     StatusOr<jobs::JobKind> again = ToJobKind(ToWireKind(k));
     ASSERT_TRUE(again.ok());
     EXPECT_EQ(*again, k);
@@ -77,16 +78,10 @@ TEST(Convert, EveryKindTheoryAndStructureMapsBothWays) {
 
 TEST(Convert, InvalidValuesNameTheField) {
   wire::JobRequestValue w = FullWireRequest();
-  w.kind = wire::JobKind::kMu;
+  w.kind = static_cast<wire::JobKind>(99);
   auto r = ToJobRequest(w);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::kInvalidArgument);
-  EXPECT_NE(r.status().message().find("JobRequest.kind"), std::string::npos);
-
-  w = FullWireRequest();
-  w.kind = static_cast<wire::JobKind>(99);
-  r = ToJobRequest(w);
-  ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("JobRequest.kind: unknown value 99"), std::string::npos);
 
   w = FullWireRequest();

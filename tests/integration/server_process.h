@@ -305,4 +305,19 @@ class TestClient {
   std::map<std::string, wire::ServerStatusValue> statuses_;
 };
 
+/// Waits (bounded) for `server`'s ServerStatus READY as seen by `client`;
+/// fails at once, naming the exit code and the log, if the process exits first.
+inline Status WaitServerReady(ServerProcess& server, TestClient& client,
+                              std::chrono::milliseconds timeout = 20s) {
+  const auto end = Clock::now() + timeout;
+  while (Clock::now() < end) {
+    if (!server.running())
+      return Status(StatusCode::kUnavailable, "aeromu-server exited with code " + std::to_string(server.ExitCode()) +
+                                                  " before READY; log: " + server.log_file());
+    if (client.WaitReady(server.server_id(), 100ms).ok()) return Status::Ok();
+  }
+  return Status(StatusCode::kDeadlineExceeded, "aeromu-server " + server.server_id() + " not READY; log: " +
+                                                   server.log_file());
+}
+
 }  // namespace aeromu::testing

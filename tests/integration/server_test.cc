@@ -65,7 +65,8 @@ void StartServer(int index, ServerOptions options, Fixture* f) {
   auto c = TestClient::Create(options.domain);
   ASSERT_TRUE(c.ok()) << c.status();
   f->client = std::move(c).value();
-  ASSERT_TRUE(f->client->WaitReady(f->server->server_id(), 20s).ok()) << "log: " << f->server->log_file();
+  const Status ready = WaitServerReady(*f->server, *f->client, 20s);
+  ASSERT_TRUE(ready.ok()) << ready;
   ASSERT_TRUE(f->client->WaitForServer(10s).ok());
 }
 
@@ -195,10 +196,24 @@ TEST(ServerProcess, HostileRequestsGetErrorsAndTheServerStaysUp) {
     EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
     EXPECT_NE(s.message().find("model_document"), std::string::npos) << s;
   }
-  {  // a job kind this server's job layer does not have
+  {  // a mu job whose document is not the matrix JSON (a TOML model)
     auto req = ModesRequest(f.client->NextHeader(id));
     req.kind = wire::JobKind::kMu;
-    expect_error(req, StatusCode::kInvalidArgument, "JobRequest.kind");
+    ASSERT_TRUE(f.client->Send(req).ok());
+    auto r = f.client->WaitResult(req.header.job_id, 20s);
+    ASSERT_TRUE(r.ok()) << r.status();
+    EXPECT_EQ(r->status, StatusCode::kInvalidArgument) << r->message;
+  }
+  {  // murs with NaN and negative speeds (split per speed)
+    auto req = ModesRequest(f.client->NextHeader(id));
+    req.kind = wire::JobKind::kMurs;
+    req.speeds_m_s = {10.0, std::numeric_limits<double>::quiet_NaN(), -1.0};
+    req.frequencies_hz = {1.0, 2.0};
+    ASSERT_TRUE(f.client->Send(req).ok());
+    auto r = f.client->WaitResult(req.header.job_id, 20s);
+    ASSERT_TRUE(r.ok()) << r.status();
+    EXPECT_NE(r->status, StatusCode::kOk);
+    EXPECT_NE(r->status, StatusCode::kInternal) << r->message;
   }
   {  // a kind value outside the enum: refused by the writer or dropped on receipt, never run
     auto req = ModesRequest(f.client->NextHeader(id));
