@@ -466,6 +466,11 @@ struct Server::Impl {
 
   int ChunksFor(const jobs::JobRequest& r) const {
     if (!jobs::IsSplittable(r.kind)) return 1;
+    // murs: each chunk's aerodynamic table follows the chunk's lowest speed and
+    // its result carries no "provenance" to detect that, so a split murs is not
+    // bit-identical to the whole job (test MursSweepSplitPerSpeedIsBitIdentical
+    // ToRunJob). Run it whole until the job layer pins the table per sweep.
+    if (r.kind == jobs::JobKind::kMurs) return 1;
     const std::size_t n = r.kind == jobs::JobKind::kFrf ? r.frequencies_hz.size() : r.speeds_m_s.size();
     const std::size_t by_threads = static_cast<std::size_t>(config.threads) * static_cast<std::size_t>(config.chunks_per_thread);
     const std::size_t by_size = (n + config.max_points_per_chunk - 1) / config.max_points_per_chunk;

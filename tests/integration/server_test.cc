@@ -150,6 +150,31 @@ TEST(ServerProcess, WideFrfSweepAndFlutterAreBitIdenticalToRunJob) {
   EXPECT_EQ(f.server->Stop(), 0);
 }
 
+TEST(ServerProcess, MursSweepSplitPerSpeedIsBitIdenticalToRunJob) {
+  Fixture f;
+  ASSERT_NO_FATAL_FAILURE(StartServer(9, Opts(2), &f));
+  wire::JobRequestValue req = ModesRequest(f.client->NextHeader(f.server->server_id()));
+  req.kind = wire::JobKind::kMurs;
+  req.theory = wire::Theory::kLiftingLine;  // the gamma uncertainty needs the lifting line
+  req.uncertainty.alpha = 0.1;
+  req.speeds_m_s = {0.5, 2.0, 8.0, 32.0};  // chunks whose lowest speed (so table k_max) differs
+  req.frequencies_hz = {2.0, 20.0};
+  const auto t0 = Clock::now();
+  ASSERT_TRUE(f.client->Send(req).ok());
+  auto got = f.client->WaitResult(req.header.job_id, 60s);
+  ASSERT_TRUE(got.ok()) << got.status();
+  std::printf("murs 4 x 2 through the server: %.0f ms\n",
+              std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  auto direct_request = service::ToJobRequest(req);
+  ASSERT_TRUE(direct_request.ok());
+  aero::AeroTableCache cache;
+  const jobs::JobResult direct = jobs::RunJob(*direct_request, &cache);
+  ASSERT_TRUE(direct.status.ok()) << direct.status;
+  ASSERT_EQ(got->status, StatusCode::kOk) << got->message;
+  EXPECT_EQ(got->result_json, service::AddServerProvenance(direct.json, f.server->server_id(), 2));
+  EXPECT_EQ(f.server->Stop(), 0);
+}
+
 TEST(ServerProcess, HostileRequestsGetErrorsAndTheServerStaysUp) {
   Fixture f;
   ASSERT_NO_FATAL_FAILURE(StartServer(1, Opts(2), &f));
