@@ -1,18 +1,33 @@
 #!/usr/bin/env bash
-# The main job: installs what is needed, builds, and runs a full analysis of the
-# bundled reference wing (models/kth-labwing.toml): modes, flap-to-sensor FRFs,
-# p-k flutter with strip theory and with the lifting line.
+# The main job: installs what is needed, builds, starts an aeromu server on
+# loopback, runs a full analysis of the bundled reference wing
+# (models/kth-labwing.toml) through it -- modes, flap-to-sensor FRFs, p-k flutter
+# with strip theory and the lifting line, mu validation on the bundled synthetic
+# data, the robust flutter speed -- prints the summary, and stops the server.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/deploy/install-deps.sh"
 "$root/deploy/build.sh"
-aeromu="${AEROMU_BUILD_DIR:-$root/build}/client/aeromu"
+build="${AEROMU_BUILD_DIR:-$root/build}"
+aeromu="$build/client/aeromu"
 model="$root/models/kth-labwing.toml"
+data="$root/models/kth-labwing-synthetic-frf.csv"
+config="$root/deploy/cyclonedds/loopback.xml"
+domain="${AEROMU_DOMAIN:-42}"
+rundir="$(mktemp -d)"
+AEROMU_BUILD_DIR="$build" "$root/deploy/start-servers.sh" 1 --domain "$domain" --threads "$(nproc)" --dir "$rundir"
+trap 'AEROMU_BUILD_DIR="$build" "$root/deploy/start-servers.sh" stop --dir "$rundir" >/dev/null; rm -rf "$rundir"' EXIT
+srv=(--server auto --dds-config "$config" --domain "$domain" --timeout 600)
+
 echo "== in-vacuum modes"
-"$aeromu" modes "$model"
+"$aeromu" modes "$model" "${srv[@]}"
 for theory in strip lifting-line; do
   echo "== p-k flutter, $theory"
-  "$aeromu" flutter "$model" --speeds 5:30:0.25 --theory "$theory"
+  "$aeromu" flutter "$model" --speeds 5:30:0.25 --theory "$theory" "${srv[@]}"
 done
-echo "== FRF y1/delta at 15 m/s, lifting line (every 0.5 Hz)"
-"$aeromu" frf "$model" --speed 15 --freqs 0.5:12:0.5 --sensor y1 --theory lifting-line
+echo "== FRF y1/delta at 15 m/s, lifting line"
+"$aeromu" frf "$model" --speed 15 --freqs 0.5:12:0.5 --sensor y1 --theory lifting-line "${srv[@]}"
+echo "== mu validation (Eq. 13) on $data"
+"$aeromu" muval "$model" --data "$data" --alpha 1 "${srv[@]}"
+echo "== robust flutter speed (Eq. 14), alpha = 0.13"
+"$aeromu" robust "$model" --alpha 0.13 --speeds 5:30:0.5 "${srv[@]}"

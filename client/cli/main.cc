@@ -8,6 +8,7 @@
 // the JobRequest.
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -20,7 +21,9 @@
 #include "client/cli/ranges.h"
 #include "client/cli/tables.h"
 #include "client/client.h"
+#include "core/io/measured_frf.h"
 #include "core/io/model_file.h"
+#include "server/jobs/robust_jobs.h"
 
 namespace {
 
@@ -44,6 +47,14 @@ struct Args {
   std::string theory;
   double alpha = 1.0;
   std::string data;
+  std::string uncertain;    // --uncertain: paper | all | MODE:TERMS,...
+  std::string structure;    // --structure: per-coefficient | modal-participation
+  std::string realisation;  // --realisation: minimal | paper
+  // synth
+  std::string out;
+  double delta_radius = 1.0;
+  double noise = 0.0;
+  uint64_t seed = 1;
   // Where the job runs.
   std::string server;
   std::string dds_config;
@@ -62,6 +73,21 @@ struct Command {
 
 aeromu::StatusOr<std::vector<double>> Range(const std::string& text, const char* flag, size_t max) {
   return aeromu::cli::ParseRange(text, flag, max);
+}
+
+void AddUncertaintyOptions(CLI::App* sub, Args& a) {
+  sub->add_option("--alpha", a.alpha, "Uncertainty norm alpha (Eq. 8)")->check(CLI::PositiveNumber);
+  sub->add_option("--uncertain", a.uncertain,
+                  "Uncertain coefficients: paper (default) | all | MODE:TERMS,... e.g. 1:1-3,flap:1-3");
+  sub->add_option("--structure", a.structure, "per-coefficient (default) | modal-participation");
+  sub->add_option("--realisation", a.realisation, "LFT realisation: minimal (default) | paper");
+}
+
+Status FillUncertainty(const Args& a, JobRequest* r) {
+  if (!a.uncertain.empty()) r->uncertain_coefficients = {a.uncertain};
+  r->uncertainty_structure = a.structure;
+  r->lft_realisation = a.realisation;
+  return Status::Ok();
 }
 
 const std::vector<Command>& Commands() {
@@ -86,6 +112,42 @@ const std::vector<Command>& Commands() {
        [](const Args& a, JobRequest* r) {
          AEROMU_ASSIGN_OR_RETURN(r->speeds_m_s, Range(a.speeds, "--speeds", aeromu::jobs::kMaxSpeeds));
          return Status::Ok();
+       }},
+      {"mu", "Structured singular value bounds of a matrix file (JSON)", JobKind::kMu,
+       [](CLI::App*, Args&) {}, [](const Args&, JobRequest*) { return Status::Ok(); }},
+      {"muval", "mu validation (Eq. 13) against measured FRFs", JobKind::kMuval,
+       [](CLI::App* sub, Args& a) {
+         sub->add_option("--data", a.data, "Measured FRF file (CSV: speed_m_s,frequency_hz,sensor,re,im)")
+             ->required();
+         AddUncertaintyOptions(sub, a);
+         sub->add_option("--sensor", a.sensors, "Sensor name (repeatable; default all in the file)");
+       },
+       [](const Args& a, JobRequest* r) {
+         AEROMU_ASSIGN_OR_RETURN(const std::string csv, aeromu::io::ReadTextFile(a.data));
+         AEROMU_ASSIGN_OR_RETURN(const auto rows, aeromu::io::ParseMeasuredFrf(csv, a.data));
+         for (const auto& row : rows)
+           r->measured.push_back({row.speed_m_s, row.frequency_hz, row.sensor, row.re, row.im});
+         return FillUncertainty(a, r);
+       }},
+      {"murs", "mu_RS (Eq. 14) bounds on a speeds x frequencies grid", JobKind::kMurs,
+       [](CLI::App* sub, Args& a) {
+         sub->add_option("--speeds", a.speeds, "Airspeeds [m/s], START:STOP:STEP")->required();
+         sub->add_option("--freqs", a.freqs, "Frequencies [Hz], START:STOP:STEP")->required();
+         AddUncertaintyOptions(sub, a);
+       },
+       [](const Args& a, JobRequest* r) {
+         AEROMU_ASSIGN_OR_RETURN(r->speeds_m_s, Range(a.speeds, "--speeds", aeromu::jobs::kMaxSpeeds));
+         AEROMU_ASSIGN_OR_RETURN(r->frequencies_hz, Range(a.freqs, "--freqs", aeromu::jobs::kMaxFrequencies));
+         return FillUncertainty(a, r);
+       }},
+      {"robust", "Robust flutter speed: lowest speed with sup mu_RS = 1 (Eq. 14)", JobKind::kRobust,
+       [](CLI::App* sub, Args& a) {
+         sub->add_option("--speeds", a.speeds, "Airspeeds [m/s], START:STOP:STEP")->required();
+         AddUncertaintyOptions(sub, a);
+       },
+       [](const Args& a, JobRequest* r) {
+         AEROMU_ASSIGN_OR_RETURN(r->speeds_m_s, Range(a.speeds, "--speeds", aeromu::jobs::kMaxSpeeds));
+         return FillUncertainty(a, r);
        }},
   };
   return kCommands;
@@ -166,6 +228,35 @@ int Run(const Command& cmd, const Args& a) {
   return 0;
 }
 
+// Synthetic "measured" data: the model with a seeded random gamma perturbation
+// (Eq. 8) and noise. Runs locally: it makes test data, not an analysis.
+int RunSynth(const Args& a) {
+  JobRequest req;
+  auto text = aeromu::io::ReadTextFile(a.model);
+  if (!text.ok()) return Fail(text.status());
+  req.model_toml = *text;
+  req.model_source = a.model;
+  if (!a.theory.empty()) req.theory = a.theory;
+  req.sensors = a.sensors;
+  req.alpha = a.alpha;
+  auto speeds = Range(a.speeds, "--speeds", aeromu::jobs::kMaxSpeeds);
+  if (!speeds.ok()) return Fail(speeds.status());
+  auto freqs = Range(a.freqs, "--freqs", aeromu::jobs::kMaxFrequencies);
+  if (!freqs.ok()) return Fail(freqs.status());
+  req.speeds_m_s = *speeds;
+  req.frequencies_hz = *freqs;
+  if (Status s = FillUncertainty(a, &req); !s.ok()) return Fail(s);
+  auto csv = aeromu::jobs::MakeSyntheticCsv(req, a.delta_radius, a.noise, a.seed);
+  if (!csv.ok()) return Fail(csv.status());
+  if (a.out.empty() || a.out == "-") {
+    std::cout << *csv;
+    return 0;
+  }
+  std::ofstream f(a.out);
+  if (!(f << *csv)) return Fail(Status(StatusCode::kInvalidArgument, "--out " + a.out + ": cannot write"));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -179,11 +270,23 @@ int main(int argc, char** argv) {
     c.add_options(sub, a);
     subs.emplace_back(sub, &c);
   }
+  CLI::App* synth = app.add_subcommand("synth", "Synthetic measured FRFs (CSV) from the model with a random gamma perturbation");
+  synth->add_option("model", a.model, "Wing model file (TOML)")->required();
+  synth->add_option("--theory", a.theory, "lifting-line (the default here)");
+  synth->add_option("--speeds", a.speeds, "Airspeeds [m/s], START:STOP:STEP")->required();
+  synth->add_option("--freqs", a.freqs, "Frequencies [Hz], START:STOP:STEP")->required();
+  synth->add_option("--sensor", a.sensors, "Sensor name (repeatable; default all)");
+  synth->add_option("--delta-radius", a.delta_radius, "Largest |delta_j| of the random perturbation (<= 1)");
+  synth->add_option("--noise", a.noise, "Relative complex noise (std. dev. / |g|)");
+  synth->add_option("--seed", a.seed, "Random seed");
+  synth->add_option("--out", a.out, "Output CSV (default: stdout)");
+  AddUncertaintyOptions(synth, a);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  if (synth->parsed()) return RunSynth(a);
   for (const auto& [sub, cmd] : subs)
     if (sub->parsed()) return Run(*cmd, a);
   return Fail(Status(StatusCode::kInvalidArgument, "no command given"));

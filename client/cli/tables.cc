@@ -60,6 +60,43 @@ void PrintTable(jobs::JobKind kind, const nlohmann::json& r, std::ostream& os) {
         }
       }
       break;
+    case JobKind::kMu:
+      os << "mu upper bound " << F("%.6g", r["upper"].get<double>()) << ", lower bound "
+         << F("%.6g", r["lower"].get<double>()) << "\n";
+      break;
+    case JobKind::kMuval: {
+      os << "point  speed [m/s]  f [Hz]   sensor  mu_val lower   upper\n";
+      int i = 0;
+      for (const auto& p : r["points"]) {
+        os << I("%5d", i++) << F("  %11.3f", p["speed_m_s"].get<double>())
+           << F("  %7.3f", p["frequency_hz"].get<double>()) << "  " << p["sensor"].get<std::string>()
+           << (p["lower"].is_number() ? F("  %12.5g", p["lower"].get<double>()) : "  inf")
+           << (p["upper"].is_number() ? F("  %10.5g", p["upper"].get<double>()) : "  inf") << "\n";
+      }
+      if (r["min_mu_val"].is_number())
+        os << "min mu_val = " << F("%.5g", r["min_mu_val"].get<double>()) << "  ->  alpha required = "
+           << F("%.5g", r["alpha_required"].get<double>()) << " (no alpha below "
+           << F("%.5g", r["alpha_required_lower_bound"].get<double>()) << " validates all points)\n";
+      break;
+    }
+    case JobKind::kRobust: {
+      auto speed = [&](const char* key) {
+        return r[key].is_number() ? F("%.4f m/s", r[key].get<double>()) : std::string("none in range");
+      };
+      os << "nominal flutter speed:                " << speed("nominal_flutter_speed_m_s") << "\n";
+      os << "robust flutter speed (mu upper bound): " << speed("robust_flutter_speed_m_s");
+      if (r["frequency_hz"].is_number()) os << F(" at %.4f Hz", r["frequency_hz"].get<double>());
+      os << "\nrobust flutter speed (mu lower bound): " << speed("robust_flutter_speed_lower_bound_m_s") << "\n";
+      os << "alpha = " << r["uncertainty"]["alpha"].get<double>() << ", " << r["uncertainty"]["coefficients"].size()
+         << " uncertain coefficients, " << r["mu_evaluations"].get<int>() << " mu evaluations\n";
+      break;
+    }
+    case JobKind::kMurs:
+      os << "speed [m/s]  f [Hz]   mu_RS upper   lower\n";
+      for (const auto& p : r["points"])
+        os << F("%11.3f", p["speed_m_s"].get<double>()) << F("  %7.3f", p["frequency_hz"].get<double>())
+           << F("  %11.5g", p["upper"].get<double>()) << F("  %9.5g", p["lower"].get<double>()) << "\n";
+      break;
     default:
       os << r.dump(2) << "\n";
   }

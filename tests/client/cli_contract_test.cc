@@ -128,3 +128,55 @@ TEST(CliContract, EmbeddedChunkingDoesNotChangeTheOutput) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliContract, MuMatrixFile) {
+  // Rank-one M = u v^T, scalar complex blocks: mu = sum |u_i||v_i| = 3 + 2 = 5
+  // (Packard & Doyle 1993, Sec. 9); 1e-6.
+  const std::string file = ::testing::TempDir() + "/aeromu_mu_matrix.json";
+  FILE* f = fopen(file.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  fputs(R"({"re": [[3, -1], [0, 0]], "im": [[0, 0], [6, -2]], "blocks": [[1,0],[1,0]]})", f);
+  fclose(f);
+  const CliRun r = RunCli("mu " + file + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["upper"].get<double>(), 5.0, 1e-6);
+  EXPECT_NEAR(j["lower"].get<double>(), 5.0, 1e-6);
+  EXPECT_TRUE(j["delta"].is_object());
+}
+
+TEST(CliContract, MuvalOnTheBundledSyntheticData) {
+  // models/kth-labwing-synthetic-frf.csv was made with alpha = 0.13 and |delta| <= 1
+  // (models/README.md) plus 1 % noise: the required alpha must come out below 0.13
+  // (noise adds a little; 0.13 x 1.1 allowed) and be positive.
+  const std::string data = std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing-synthetic-frf.csv";
+  const CliRun r = RunCli("muval " + kKth + " --data " + data + " --alpha 1 --sensor y1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["alpha_required"].get<double>(), 0.0);
+  EXPECT_LT(j["alpha_required"].get<double>(), 0.13 * 1.1);
+  EXPECT_NEAR(j["alpha_required"].get<double>(), 1.0 / j["min_mu_val"].get<double>(), 1e-12);
+  ASSERT_FALSE(j["points"].empty());
+  for (const char* key : {"speed_m_s", "frequency_hz", "sensor", "lower", "upper"})
+    EXPECT_TRUE(j["points"][0].contains(key)) << key;
+  EXPECT_EQ(j["points"][0]["sensor"], "y1");
+}
+
+TEST(CliContract, RobustFlutterSpeedBelowNominal) {
+  // Issue 3 done-when: robust flutter speed below the nominal one, with both bounds.
+  const CliRun r = RunCli("robust " + kKth + " --alpha 0.13 --speeds 5:30:0.5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["bound"], "upper");
+  EXPECT_LT(j["robust_flutter_speed_m_s"].get<double>(), j["nominal_flutter_speed_m_s"].get<double>());
+  EXPECT_GE(j["robust_flutter_speed_lower_bound_m_s"].get<double>(),
+            j["robust_flutter_speed_m_s"].get<double>() - 1e-3);
+  EXPECT_GT(j["frequency_hz"].get<double>(), 0.0);
+  const CliRun bad = RunCli("robust " + kKth + " --alpha 0.13 --speeds 5:30:0.5 --uncertain 9:1-3 --json");
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_NE(bad.err.find("--uncertain"), std::string::npos) << bad.err;
+}
+
+}  // namespace
