@@ -31,3 +31,15 @@ echo "== mu validation (Eq. 13) on $data"
 "$aeromu" muval "$model" --data "$data" --alpha 1 "${srv[@]}"
 echo "== robust flutter speed (Eq. 14), alpha = 0.13"
 "$aeromu" robust "$model" --alpha 0.13 --speeds 5:30:0.5 "${srv[@]}"
+
+echo
+echo "== summary: models/kth-labwing.toml through server on domain $domain"
+printf '%-44s %s\n' "first in-vacuum mode [Hz]" "$("$aeromu" modes "$model" "${srv[@]}" | awk '$1=="1"{print $2}')"
+for theory in strip lifting-line; do
+  printf '%-44s %s\n' "flutter onset, $theory [m/s, Hz]" \
+    "$("$aeromu" flutter "$model" --speeds 5:30:0.25 --theory "$theory" "${srv[@]}" | awk '/onset/{print $1", "$2; exit}')"
+done
+printf '%-44s %s\n' "alpha required by the synthetic data" \
+  "$("$aeromu" muval "$model" --data "$data" --alpha 1 "${srv[@]}" | sed -n 's/.*alpha required = \([0-9.e+-]*\).*/\1/p')"
+printf '%-44s %s\n' "robust flutter speed, alpha 0.13 [m/s]" \
+  "$("$aeromu" robust "$model" --alpha 0.13 --speeds 5:30:0.5 "${srv[@]}" | sed -n 's/robust flutter speed (mu upper bound): *//p')"

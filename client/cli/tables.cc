@@ -1,9 +1,11 @@
 #include "client/cli/tables.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <vector>
 
 namespace aeromu::cli {
 namespace {
@@ -65,10 +67,18 @@ void PrintTable(jobs::JobKind kind, const nlohmann::json& r, std::ostream& os) {
          << F("%.6g", r["lower"].get<double>()) << "\n";
       break;
     case JobKind::kMuval: {
-      os << "point  speed [m/s]  f [Hz]   sensor  mu_val lower   upper\n";
-      int i = 0;
-      for (const auto& p : r["points"]) {
-        os << I("%5d", i++) << F("  %11.3f", p["speed_m_s"].get<double>())
+      // The points that need the most uncertainty (smallest mu_val) first.
+      std::vector<std::pair<double, int>> order;
+      const auto& pts = r["points"];
+      for (int i = 0; i < static_cast<int>(pts.size()); ++i)
+        order.push_back({pts[i]["lower"].is_number() ? pts[i]["lower"].get<double>() : 1e300, i});
+      std::sort(order.begin(), order.end());
+      const int shown = std::min<int>(10, static_cast<int>(order.size()));
+      os << "point  speed [m/s]  f [Hz]   sensor  mu_val lower   upper   (" << shown << " smallest of "
+         << order.size() << ")\n";
+      for (int q = 0; q < shown; ++q) {
+        const auto& p = pts[order[q].second];
+        os << I("%5d", order[q].second) << F("  %11.3f", p["speed_m_s"].get<double>())
            << F("  %7.3f", p["frequency_hz"].get<double>()) << "  " << p["sensor"].get<std::string>()
            << (p["lower"].is_number() ? F("  %12.5g", p["lower"].get<double>()) : "  inf")
            << (p["upper"].is_number() ? F("  %10.5g", p["upper"].get<double>()) : "  inf") << "\n";
