@@ -175,16 +175,22 @@ aeromu::client::ClientOptions ClientOptionsFor(const Args& a) {
   return o;
 }
 
-int Run(const Command& cmd, const Args& a) {
+// The request fields every command shares: the model document and the common options.
+aeromu::StatusOr<JobRequest> BaseRequest(const Args& a, JobKind kind) {
   JobRequest req;
-  req.kind = cmd.kind;
-  auto text = aeromu::io::ReadTextFile(a.model);
-  if (!text.ok()) return Fail(text.status());
-  req.model_toml = *text;
+  req.kind = kind;
+  AEROMU_ASSIGN_OR_RETURN(req.model_toml, aeromu::io::ReadTextFile(a.model));
   req.model_source = a.model;
   if (!a.theory.empty()) req.theory = a.theory;
   req.sensors = a.sensors;
   req.alpha = a.alpha;
+  return req;
+}
+
+int Run(const Command& cmd, const Args& a) {
+  auto base = BaseRequest(a, cmd.kind);
+  if (!base.ok()) return Fail(base.status());
+  JobRequest& req = *base;
   if (Status s = cmd.fill(a, &req); !s.ok()) return Fail(s);
 
   auto client = aeromu::client::Client::Create(ClientOptionsFor(a));
@@ -231,14 +237,9 @@ int Run(const Command& cmd, const Args& a) {
 // Synthetic "measured" data: the model with a seeded random gamma perturbation
 // (Eq. 8) and noise. Runs locally: it makes test data, not an analysis.
 int RunSynth(const Args& a) {
-  JobRequest req;
-  auto text = aeromu::io::ReadTextFile(a.model);
-  if (!text.ok()) return Fail(text.status());
-  req.model_toml = *text;
-  req.model_source = a.model;
-  if (!a.theory.empty()) req.theory = a.theory;
-  req.sensors = a.sensors;
-  req.alpha = a.alpha;
+  auto base = BaseRequest(a, JobKind::kMuval);
+  if (!base.ok()) return Fail(base.status());
+  JobRequest& req = *base;
   auto speeds = Range(a.speeds, "--speeds", aeromu::jobs::kMaxSpeeds);
   if (!speeds.ok()) return Fail(speeds.status());
   auto freqs = Range(a.freqs, "--freqs", aeromu::jobs::kMaxFrequencies);

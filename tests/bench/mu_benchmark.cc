@@ -8,11 +8,8 @@
 #include <benchmark/benchmark.h>
 
 #include "core/robust/mu/mu.h"
+#include "tests/bench/ab13md.h"
 
-extern "C" void ab13md_(const char* fact, const int* n, std::complex<double>* z, const int* ldz,
-                        const int* m, const int* nblock, const int* itype, double* x, double* bound,
-                        double* d, double* g, int* iwork, double* dwork, const int* ldwork,
-                        std::complex<double>* zwork, const int* lzwork, int* info, size_t fact_len);
 
 namespace {
 
@@ -70,22 +67,10 @@ void BM_MuFull(benchmark::State& state) {
 BENCHMARK(BM_MuFull)->Args({12, 1})->Args({12, 5})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_Ab13md(benchmark::State& state) {
-  const int m = 12;
-  const int n = 60;
-  const Eigen::MatrixXcd z0 = RandomMatrix(n, 2024);
-  std::vector<int> nblock(m, 5), itype(m, 2), iwork(std::max(4 * m - 2, n) + 8);
-  std::vector<double> x(m), d(n), g(n);
-  const int ldwork = 2 * n * n * m - n * n + 9 * m * m + n * m + 11 * n + 33 * m + 100;
-  const int lzwork = 6 * n * n * m + 12 * n * n + 6 * m + 6 * n + 100;
-  std::vector<double> dwork(ldwork);
-  std::vector<std::complex<double>> zwork(lzwork);
+  const Eigen::MatrixXcd z0 = RandomMatrix(60, 2024);
   double bound = 0;
   int info = 0;
-  for (auto _ : state) {
-    Eigen::MatrixXcd z = z0;
-    ab13md_("N", &n, z.data(), &n, &m, nblock.data(), itype.data(), x.data(), &bound, d.data(),
-            g.data(), iwork.data(), dwork.data(), &ldwork, zwork.data(), &lzwork, &info, 1);
-  }
+  for (auto _ : state) bound = aeromu::bench::Ab13mdFullBlocks(z0, 12, &info);
   state.counters["ub"] = bound;
   state.counters["info"] = info;
 }

@@ -11,11 +11,8 @@
 #include "core/io/model_file.h"
 #include "core/robust/mu/low_rank_upper_bound.h"
 #include "core/robust/robust_stability.h"
+#include "tests/bench/ab13md.h"
 
-extern "C" void ab13md_(const char* fact, const int* n, std::complex<double>* z, const int* ldz,
-                        const int* m, const int* nblock, const int* itype, double* x, double* bound,
-                        double* d, double* g, int* iwork, double* dwork, const int* ldwork,
-                        std::complex<double>* zwork, const int* lzwork, int* info, size_t fact_len);
 
 namespace {
 
@@ -108,20 +105,9 @@ BENCHMARK(BM_Paper60GeneralEngineUpper)->Unit(benchmark::kMillisecond);
 
 void BM_Paper60Ab13md(benchmark::State& state) {
   const robust::Lft lft = Paper60();
-  const int m = 12, n = 60;
-  std::vector<int> nblock(m, 5), itype(m, 2), iwork(std::max(4 * m - 2, n) + 8);
-  std::vector<double> x(m), d(n), g(n);
-  const int ldwork = 2 * n * n * m - n * n + 9 * m * m + n * m + 11 * n + 33 * m + 100;
-  const int lzwork = 6 * n * n * m + 12 * n * n + 6 * m + 6 * n + 100;
-  std::vector<double> dwork(ldwork);
-  std::vector<std::complex<double>> zwork(lzwork);
   double bound = 0;
   int info = 0;
-  for (auto _ : state) {
-    Eigen::MatrixXcd z = lft.P11;
-    ab13md_("N", &n, z.data(), &n, &m, nblock.data(), itype.data(), x.data(), &bound, d.data(), g.data(),
-            iwork.data(), dwork.data(), &ldwork, zwork.data(), &lzwork, &info, 1);
-  }
+  for (auto _ : state) bound = bench::Ab13mdFullBlocks(lft.P11, 12, &info);
   state.counters["upper"] = bound;
   state.counters["info"] = info;
 }

@@ -164,8 +164,13 @@ StatusOr<LowRankUpperBoundResult> ComputeLowRankUpperBound(const Eigen::MatrixXc
     e = trial;
     const double sy = s.dot(yv);
     if (sy > 1e-16) {
+      // BFGS inverse update in place: a 225 x 225 temporary per iteration (the
+      // paper's 12 blocks of 5) would cost page faults, not arithmetic.
       const Eigen::VectorXd Hy = Hinv * yv;
-      Hinv += ((sy + yv.dot(Hy)) / (sy * sy)) * (s * s.transpose()) - (Hy * s.transpose() + s * Hy.transpose()) / sy;
+      const double c1 = (sy + yv.dot(Hy)) / (sy * sy);
+      const int np = static_cast<int>(s.size());
+      for (int j = 0; j < np; ++j)
+        for (int i = 0; i < np; ++i) Hinv(i, j) += c1 * s(i) * s(j) - (Hy(i) * s(j) + s(i) * Hy(j)) / sy;
     }
     if (improvement < options.relative_tolerance || e.grad.norm() < 1e-12) break;
   }
