@@ -142,11 +142,12 @@ const std::vector<Command>& Commands() {
        }},
       {"robust", "Robust flutter speed: lowest speed with sup mu_RS = 1 (Eq. 14)", JobKind::kRobust,
        [](CLI::App* sub, Args& a) {
-         sub->add_option("--speeds", a.speeds, "Airspeeds [m/s], START:STOP:STEP")->required();
+         sub->add_option("--speeds", a.speeds, "Airspeeds [m/s], START:STOP:STEP (default 2:60:0.5)");
          AddUncertaintyOptions(sub, a);
        },
        [](const Args& a, JobRequest* r) {
-         AEROMU_ASSIGN_OR_RETURN(r->speeds_m_s, Range(a.speeds, "--speeds", aeromu::jobs::kMaxSpeeds));
+         AEROMU_ASSIGN_OR_RETURN(r->speeds_m_s, Range(a.speeds.empty() ? std::string("2:60:0.5") : a.speeds,
+                                                      "--speeds", aeromu::jobs::kMaxSpeeds));
          return FillUncertainty(a, r);
        }},
   };

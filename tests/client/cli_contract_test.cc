@@ -174,6 +174,11 @@ TEST(CliContract, RobustFlutterSpeedBelowNominal) {
   EXPECT_GE(j["robust_flutter_speed_lower_bound_m_s"].get<double>(),
             j["robust_flutter_speed_m_s"].get<double>() - 1e-3);
   EXPECT_GT(j["frequency_hz"].get<double>(), 0.0);
+  // The command as written (default speed range).
+  const CliRun dflt = RunCli("robust " + kKth + " --alpha 0.13 --json");
+  ASSERT_EQ(dflt.exit_code, 0) << dflt.err;
+  EXPECT_NEAR(nlohmann::json::parse(dflt.out)["robust_flutter_speed_m_s"].get<double>(),
+              j["robust_flutter_speed_m_s"].get<double>(), 2e-3);
   const CliRun bad = RunCli("robust " + kKth + " --alpha 0.13 --speeds 5:30:0.5 --uncertain 9:1-3 --json");
   EXPECT_NE(bad.exit_code, 0);
   EXPECT_NE(bad.err.find("--uncertain"), std::string::npos) << bad.err;
