@@ -39,13 +39,16 @@ StatusOr<mu::MuResult> MuRsAt(const aeroelastic::AeroelasticSystem& system, cons
 }
 
 struct Evaluator {
+  Evaluator(const aeroelastic::AeroelasticSystem& s, const UncertaintyModel& un, const MuRsOptions& o, double speed)
+      : system(s), unc(un), options(o), u(speed), mu_options(o.mu) {}
+
   const aeroelastic::AeroelasticSystem& system;
   const UncertaintyModel& unc;
   const MuRsOptions& options;
   double u;
   int evaluations = 0;
-  mu::MuOptions mu_options = options.mu;
-  Eigen::VectorXd log_d;
+  mu::MuOptions mu_options;
+  Eigen::VectorXd log_d;  // low-rank warm start along frequency
 
   StatusOr<mu::MuResult> operator()(double omega) {
     ++evaluations;
