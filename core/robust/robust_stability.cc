@@ -214,8 +214,8 @@ StatusOr<RobustFlutterResult> ComputeRobustFlutterSpeed(const aeroelastic::Aeroe
   // Scan the grid below the nominal flutter speed for the first sup mu >= 1 of
   // each bound; mu_RS -> infinity as u -> the nominal flutter speed, so a
   // crossing lies below it.
-  // The scan locates each peak coarsely (one pole, fewer golden steps); the
-  // bracket's lower end is then confirmed with the full search below.
+  // The scan evaluates mu at the poles only (no peak refinement); where it comes
+  // close to 1 the full peak search decides which side of 1 a grid speed is on.
   MuRsOptions scan_options = options.murs;
   scan_options.peaks_refined = 0;  // mu at the poles only
   std::vector<MuRsSpeedResult> scanned;
