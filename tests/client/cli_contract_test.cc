@@ -6,6 +6,8 @@
 #include <numbers>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -18,7 +20,10 @@ struct CliRun {
 };
 
 CliRun RunCli(const std::string& args) {
-  const std::string err_file = ::testing::TempDir() + "/aeromu_cli_stderr.txt";
+  // One file per call: CTest runs the cases of this binary as parallel processes.
+  static int calls = 0;
+  const std::string err_file = ::testing::TempDir() + "/aeromu_cli_stderr." + std::to_string(getpid()) + "." +
+                               std::to_string(++calls) + ".txt";
   const std::string cmd = std::string(AEROMU_CLI) + " " + args + " 2>" + err_file;
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
@@ -32,6 +37,7 @@ CliRun RunCli(const std::string& args) {
     while ((n = fread(buf.data(), 1, buf.size(), e)) > 0) r.err.append(buf.data(), n);
     fclose(e);
   }
+  std::remove(err_file.c_str());
   return r;
 }
 
