@@ -7,27 +7,15 @@
 #include "core/aero/aero_table.h"
 #include "core/aero/strip_theory.h"
 #include "core/structure/modal_analysis.h"
+#include "tests/core/structure/test_wings.h"
 
 namespace {
 
 using namespace aeromu;
 
+// Goland wing (physics.md §6.3) with a hypothetical flap on y in [2.0, 4.5] m.
 structure::WingStructure Goland(int modes) {
-  structure::WingStructure w;
-  w.semispan = 6.096;
-  w.elements = 20;
-  w.modes = modes;
-  structure::Station s;
-  s.chord = 1.8288;
-  s.elastic_axis = 0.33;
-  s.mass_axis = 0.43;
-  s.mass = 35.71;
-  s.inertia = 8.64;
-  s.EI = 9.77e6;
-  s.GJ = 0.987e6;
-  w.stations.push_back(s);
-  s.y = w.semispan;
-  w.stations.push_back(s);
+  structure::WingStructure w = structure::testing::GolandWing(/*elements=*/20, modes);
   structure::Flap f;
   f.y_start = 2.0;
   f.y_end = 4.5;

@@ -8,9 +8,11 @@
 
 #include <gtest/gtest.h>
 
+
 #include "core/aero/lifting_line.h"
 #include "core/aero/strip_theory.h"
 #include "core/structure/modal_analysis.h"
+#include "tests/core/structure/test_wings.h"
 
 namespace aeromu::aero {
 namespace {
@@ -19,22 +21,7 @@ namespace {
 // (hinge at 80 % chord over y in [2.0, 4.5] m, not part of Goland's data) so
 // that the flap column a is exercised as well.
 structure::WingStructure Goland(bool with_flap) {
-  structure::WingStructure w;
-  w.semispan = 6.096;
-  w.elements = 20;
-  w.modes = 4;
-  structure::Station s;
-  s.chord = 1.8288;
-  s.elastic_axis = 0.33;
-  s.mass_axis = 0.43;
-  s.mass = 35.71;
-  s.inertia = 8.64;
-  s.EI = 9.77e6;
-  s.GJ = 0.987e6;
-  s.y = 0.0;
-  w.stations.push_back(s);
-  s.y = w.semispan;
-  w.stations.push_back(s);
+  structure::WingStructure w = structure::testing::GolandWing(/*elements=*/20, /*modes=*/4);
   if (with_flap) {
     structure::Flap f;
     f.y_start = 2.0;
