@@ -1,5 +1,6 @@
-// The embedded server: the server's job code (jobs::RunJob over SplitJob /
-// MergeResults) on a local thread pool, so a fresh machine needs no DDS.
+// The embedded server: the server's job code (jobs::RunJobDocument over
+// SplitJob / MergeResultDocuments) on a local thread pool, so a fresh machine
+// needs no DDS.
 #include <algorithm>
 #include <deque>
 #include <map>
@@ -19,7 +20,7 @@ struct LocalSweep {
   std::shared_ptr<SweepState> state;
   jobs::JobRequest request;
   std::vector<jobs::JobRequest> parts;
-  std::vector<std::string> results;  // Guarded by LocalBackend::mu_.
+  std::vector<nlohmann::json> results;  // Guarded by LocalBackend::mu_.
   size_t remaining = 0;              // Guarded by LocalBackend::mu_.
   uint64_t points_done = 0;          // Guarded by LocalBackend::mu_.
   uint64_t points_total = 0;
@@ -142,18 +143,18 @@ class LocalBackend final : public Backend {
         std::lock_guard<std::mutex> l(st.mu);
         st.chunks[chunk].attempts = 1;
       }
-      jobs::JobResult r = jobs::RunJob(sweep->parts[chunk], &cache_);
+      StatusOr<nlohmann::json> r = jobs::RunJobDocument(sweep->parts[chunk], &cache_);
       lock.lock();
       if (!sweeps_.count(id)) continue;  // failed or cancelled meanwhile
-      if (st.cancel_requested) r = jobs::JobResult{Cancelled("job " + std::to_string(id) + " cancelled"), ""};
-      if (!r.status.ok()) {
+      if (st.cancel_requested) r = Cancelled("job " + std::to_string(id) + " cancelled");
+      if (!r.ok()) {
         sweeps_.erase(id);
         lock.unlock();
-        st.Finish(r.status, "");
+        st.Finish(r.status(), "");
         lock.lock();
         continue;
       }
-      sweep->results[chunk] = std::move(r.json);
+      sweep->results[chunk] = std::move(r).value();
       sweep->points_done += Points(sweep->parts[chunk]);
       const bool last = --sweep->remaining == 0;
       if (last) sweeps_.erase(id);
@@ -170,9 +171,10 @@ class LocalBackend final : public Backend {
       }
       st.SetProgress(p);
       if (last) {
-        StatusOr<std::string> merged = jobs::MergeResults(sweep->request, sweep->results);
-        if (merged.ok()) st.Finish(Status::Ok(), std::move(merged).value());
-        else st.Finish(merged.status(), "");
+        StatusOr<nlohmann::json> merged = jobs::MergeResultDocuments(sweep->request, std::move(sweep->results));
+        std::string text;
+        const Status printed = merged.ok() ? jobs::PrintDocument(*merged, &text) : merged.status();
+        st.Finish(printed, printed.ok() ? std::move(text) : std::string());
       }
       lock.lock();
     }

@@ -88,7 +88,7 @@ struct Job {
   Clock::time_point started;
   bool splitting = false;                 // popped; chunks being prepared
   std::vector<jobs::JobRequest> parts;
-  std::vector<std::string> part_json;
+  std::vector<nlohmann::json> part_docs;  // result documents, printed once when merged
   std::size_t next = 0, done = 0, running = 0;
   CancelReason cancel = CancelReason::kNone;
   std::optional<jobs::JobResult> failure;  // first failing chunk
@@ -96,20 +96,6 @@ struct Job {
   Clock::time_point last_progress;
   bool Dispatchable() const { return cancel == CancelReason::kNone && !failure && next < parts.size(); }
 };
-
-// True if every chunk result carries the same "provenance" (solver settings,
-// aerodynamic table): only then is the merge bit-identical to the whole job.
-bool SameProvenance(const std::vector<std::string>& chunk_json) {
-  std::optional<nlohmann::json> first;
-  for (const std::string& text : chunk_json) {
-    nlohmann::json doc = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (!doc.is_object()) return false;
-    nlohmann::json p = doc.contains("provenance") ? doc["provenance"] : nlohmann::json();
-    if (!first) first = std::move(p);
-    else if (p != *first) return false;
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -136,10 +122,15 @@ std::string DefaultServerId() {
   return std::string(host) + "-" + std::to_string(::getpid());
 }
 
+void AddServerProvenance(nlohmann::json* doc, const std::string& server_id, int threads) {
+  if (!doc->is_object()) return;
+  (*doc)["provenance"]["server"] = {{"server_id", server_id}, {"version", ServerVersion()}, {"threads", threads}};
+}
+
 std::string AddServerProvenance(const std::string& result_json, const std::string& server_id, int threads) {
   nlohmann::json doc = nlohmann::json::parse(result_json, nullptr, /*allow_exceptions=*/false);
   if (!doc.is_object()) return result_json;
-  doc["provenance"]["server"] = {{"server_id", server_id}, {"version", ServerVersion()}, {"threads", threads}};
+  AddServerProvenance(&doc, server_id, threads);
   return doc.dump();
 }
 
@@ -466,11 +457,6 @@ struct Server::Impl {
 
   int ChunksFor(const jobs::JobRequest& r) const {
     if (!jobs::IsSplittable(r.kind)) return 1;
-    // murs: each chunk's aerodynamic table follows the chunk's lowest speed and
-    // its result carries no "provenance" to detect that, so a split murs is not
-    // bit-identical to the whole job (test MursSweepSplitPerSpeedIsBitIdentical
-    // ToRunJob). Run it whole until the job layer pins the table per sweep.
-    if (r.kind == jobs::JobKind::kMurs) return 1;
     const std::size_t n = r.kind == jobs::JobKind::kFrf ? r.frequencies_hz.size() : r.speeds_m_s.size();
     const std::size_t by_threads = static_cast<std::size_t>(config.threads) * static_cast<std::size_t>(config.chunks_per_thread);
     const std::size_t by_size = (n + config.max_points_per_chunk - 1) / config.max_points_per_chunk;
@@ -530,7 +516,7 @@ struct Server::Impl {
         {
           std::lock_guard<std::mutex> lk(mu_);
           job->splitting = false;
-          job->part_json.assign(parts.size(), std::string());
+          job->part_docs.assign(parts.size(), nlohmann::json());
           job->parts = std::move(parts);
           job->last_progress = Clock::now();
           if (job->cancel != CancelReason::kNone) {
@@ -559,16 +545,16 @@ struct Server::Impl {
   }
 
   void RunChunk(const std::shared_ptr<Job>& job, std::size_t index) {
-    jobs::JobResult r;
+    StatusOr<nlohmann::json> r = Internal("unset");
     try {
       jobs::JobRequest part = job->parts[index];  // parts[] is not resized while the job is held
       part.model_toml = job->request.model_toml;
       part.measured = job->request.measured;
-      r = jobs::RunJob(part, &cache);  // never throws; the catch is a second guard
+      r = jobs::RunJobDocument(part, &cache);  // never throws; the catch is a second guard
     } catch (const std::exception& e) {
-      r.status = Internal(std::string("unexpected exception: ") + e.what());
+      r = Internal(std::string("unexpected exception: ") + e.what());
     } catch (...) {
-      r.status = Internal("unexpected exception");
+      r = Internal("unexpected exception");
     }
     bool finalize = false;
     uint64_t done = 0, total = 0;
@@ -578,8 +564,8 @@ struct Server::Impl {
       ++job->done;
       done = job->done;
       total = job->parts.size();
-      if (r.status.ok()) job->part_json[index] = std::move(r.json);
-      else if (!job->failure) job->failure = std::move(r);
+      if (r.ok()) job->part_docs[index] = std::move(r).value();
+      else if (!job->failure) job->failure = jobs::JobResult{r.status(), std::string()};
       const bool over = job->done == job->parts.size() || job->cancel != CancelReason::kNone || job->failure;
       if (over && job->running == 0 && !job->finalized) {
         job->finalized = true;
@@ -613,19 +599,22 @@ struct Server::Impl {
       // message would name the point's index within the chunk).
       result = chunks > 1 ? jobs::RunJob(job.request, &cache) : *job.failure;
     } else {
-      if (chunks > 1 && !SameProvenance(job.part_json)) {
-        // The chunks ran on different aerodynamic tables (the table's k_max
-        // follows each chunk's top frequency/lowest speed), so their merge would
-        // not be the whole job's bits: compute the whole job instead.
-        spdlog::warn("client={} job={}: chunks used different solver settings; recomputing as one job",
-                     job.header.client_id, job.header.job_id);
-        result = jobs::RunJob(job.request, &cache);
-        job.part_json.assign(1, result.json);
+      StatusOr<nlohmann::json> doc = jobs::MergeResultDocuments(job.request, std::move(job.part_docs));
+      if (!doc.ok() && doc.status().code() == StatusCode::kFailedPrecondition) {
+        // The chunks ran with other solver settings (SplitJob pins the table,
+        // so this is a safety net): the whole job's bits need the whole job.
+        spdlog::warn("client={} job={}: {}; recomputing as one job", job.header.client_id, job.header.job_id,
+                     doc.status().message());
+        doc = jobs::RunJobDocument(job.request, &cache);
+      } else if (!doc.ok()) {
+        doc = Status(StatusCode::kInternal, "merging chunk results: " + doc.status().message());
       }
-      StatusOr<std::string> merged = result.status.ok() ? jobs::MergeResults(job.request, job.part_json)
-                                                        : StatusOr<std::string>(result.status);
-      if (merged.ok()) result.json = AddServerProvenance(*merged, config.server_id, config.threads);
-      else if (result.status.ok()) result.status = Status(StatusCode::kInternal, "merging chunk results: " + merged.status().message());
+      if (doc.ok()) {
+        AddServerProvenance(&*doc, config.server_id, config.threads);
+        result.status = jobs::PrintDocument(*doc, &result.json);
+      } else {
+        result.status = doc.status();
+      }
     }
     if (result.status.ok() && !job.failure && cancel == CancelReason::kNone) {
       PublishProgress(job, chunks, chunks, "done");

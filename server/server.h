@@ -14,6 +14,8 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "core/common/status.h"
 
 namespace aeromu::service {
@@ -44,6 +46,10 @@ std::string DefaultServerId();
 /// (nlohmann_json prints doubles round-trip exact). Returns the input if it is
 /// not a JSON object.
 std::string AddServerProvenance(const std::string& result_json, const std::string& server_id, int threads);
+
+/// The same on a parsed document (the server's own results are never printed
+/// and re-parsed). Leaves a non-object untouched.
+void AddServerProvenance(nlohmann::json* doc, const std::string& server_id, int threads);
 
 class Server {
  public:

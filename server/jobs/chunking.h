@@ -4,6 +4,8 @@
 #pragma once
 
 #include <string>
+
+#include <nlohmann/json.hpp>
 #include <vector>
 
 #include "server/jobs/job.h"
@@ -20,7 +22,13 @@ bool IsSplittable(JobKind kind);
 /// kind is not splittable or has fewer points than chunks.
 std::vector<JobRequest> SplitJob(const JobRequest& request, int max_chunks);
 
-/// Merges the JSON results of SplitJob's chunks, given in chunk order.
+/// Merges the result documents of SplitJob's chunks, given in chunk order, into
+/// the whole job's document. kFailedPrecondition when the chunks' "provenance"
+/// differs (they ran on other tables or settings, so the merge would not have
+/// the whole job's bits).
+StatusOr<nlohmann::json> MergeResultDocuments(const JobRequest& request, std::vector<nlohmann::json> chunks);
+
+/// The same on JSON text (parses each chunk once, prints the merge once).
 StatusOr<std::string> MergeResults(const JobRequest& request, const std::vector<std::string>& chunk_json);
 
 }  // namespace aeromu::jobs

@@ -39,10 +39,16 @@ struct JobRequest {
   // Fields the wire request carries (server/convert.h maps them; additive).
   std::string model_hash;                  ///< Client's content hash of model_toml; "" = not given.
   std::vector<std::string> uncertain_coefficients;  ///< Empty = paper default; {"all"} = every one.
-  /// "" = paper default | "repeated-complex" | "repeated-real" | "full-complex".
+  /// "" = paper default (= "per-coefficient") | "modal-participation".
   std::string uncertainty_structure;
   /// LFT realisation for mu: "" or "minimal" (1 x 1 blocks) | "paper" (delta I_M blocks).
   std::string lft_realisation;
+  /// The sweep envelope the aerodynamic table is sized for. SplitJob gives every
+  /// chunk its whole job's lowest speed and highest frequency, so all chunks build
+  /// the same table and their merge has the whole job's bits. 0 = from this
+  /// request's own points; when given, it must cover them.
+  double envelope_min_speed_m_s = 0.0;
+  double envelope_max_frequency_hz = 0.0;
 };
 
 struct JobResult {

@@ -1,6 +1,7 @@
 #include "server/jobs/job_common.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "core/io/model_file.h"
 
@@ -30,6 +31,43 @@ Status CheckList(const std::vector<double>& v, const char* name, std::size_t max
       return InvalidArgument(std::string(name) + "[" + std::to_string(i) + "] = " +
                              std::to_string(v[i]) + (positive ? ": must be > 0" : ": must be >= 0"));
   return Status::Ok();
+}
+
+StatusOr<TableEnvelope> Envelope(const JobRequest& r, double own_min_speed_m_s, double own_max_frequency_hz) {
+  const double u = r.envelope_min_speed_m_s, f = r.envelope_max_frequency_hz;
+  if (!std::isfinite(u) || u < 0.0)
+    return InvalidArgument("envelope_min_speed_m_s = " + std::to_string(u) + ": must be finite and >= 0");
+  if (!std::isfinite(f) || f < 0.0)
+    return InvalidArgument("envelope_max_frequency_hz = " + std::to_string(f) + ": must be finite and >= 0");
+  if (u > 0.0 && u > own_min_speed_m_s)
+    return InvalidArgument("envelope_min_speed_m_s = " + std::to_string(u) + ": above the lowest speed " +
+                           std::to_string(own_min_speed_m_s) + " m/s of the request");
+  if (f > 0.0 && f < own_max_frequency_hz)
+    return InvalidArgument("envelope_max_frequency_hz = " + std::to_string(f) + ": below the highest frequency " +
+                           std::to_string(own_max_frequency_hz) + " Hz of the request");
+  TableEnvelope e;
+  e.min_speed_m_s = u > 0.0 ? u : own_min_speed_m_s;
+  e.max_omega_rad_s = 2.0 * std::numbers::pi * (f > 0.0 ? f : own_max_frequency_hz);
+  return e;
+}
+
+void AddProvenance(const aeroelastic::WingSystem& ws, const aeroelastic::PkOptions* pk, nlohmann::json* out) {
+  nlohmann::json p;
+  p["theory"] = aero::TheoryName(ws.table->theory());
+  p["table"] = {{"k_points", ws.table->k_grid().size()},
+                {"k_max", ws.table->k_max()},
+                {"b_ref_m", ws.table->b_ref()},
+                {"modes", ws.table->num_modes()}};
+  p["modes"] = ws.modal.num_modes();
+  p["density_kg_m3"] = ws.system.density;
+  if (pk)
+    p["pk"] = {{"tolerance", pk->tolerance},
+               {"max_iterations", pk->max_iterations},
+               {"min_correlation", pk->min_correlation},
+               {"max_refinements", pk->max_refinements},
+               {"refine_crossings", pk->refine_crossings},
+               {"crossing_tolerance", pk->crossing_tolerance}};
+  (*out)["provenance"] = p;
 }
 
 StatusOr<std::vector<int>> SensorRows(const structure::ModalModel& modal,

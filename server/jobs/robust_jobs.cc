@@ -180,6 +180,7 @@ StatusOr<json> RunMuval(const JobRequest& r, aero::AeroTableCache* cache) {
   }
   out["points"] = pts;
   if (res.critical_point >= 0) out["critical_point"] = res.critical_point;
+  AddProvenance(s.ws, nullptr, &out);
   return out;
 }
 
@@ -188,10 +189,10 @@ StatusOr<json> RunMurs(const JobRequest& r, aero::AeroTableCache* cache) {
   AEROMU_RETURN_IF_ERROR(CheckList(r.frequencies_hz, "freqs", kMaxFrequencies, true));
   if (r.speeds_m_s.size() * r.frequencies_hz.size() > kMaxFrequencies)
     return InvalidArgument("speeds x freqs: more than " + std::to_string(kMaxFrequencies) + " points");
-  AEROMU_ASSIGN_OR_RETURN(
-      const RobustSetup s,
-      SetUp(r, cache, *std::min_element(r.speeds_m_s.begin(), r.speeds_m_s.end()),
-            2.0 * std::numbers::pi * *std::max_element(r.frequencies_hz.begin(), r.frequencies_hz.end())));
+  AEROMU_ASSIGN_OR_RETURN(const TableEnvelope env,
+                          Envelope(r, *std::min_element(r.speeds_m_s.begin(), r.speeds_m_s.end()),
+                                   *std::max_element(r.frequencies_hz.begin(), r.frequencies_hz.end())));
+  AEROMU_ASSIGN_OR_RETURN(const RobustSetup s, SetUp(r, cache, env.min_speed_m_s, env.max_omega_rad_s));
   robust::MuRsOptions o;
   o.realisation = s.realisation;
   json pts = json::array();
@@ -206,6 +207,7 @@ StatusOr<json> RunMurs(const JobRequest& r, aero::AeroTableCache* cache) {
   out["model_hash"] = s.prepared.hash;
   out["uncertainty"] = UncertaintyJson(s);
   out["points"] = pts;
+  AddProvenance(s.ws, nullptr, &out);
   return out;
 }
 
@@ -241,6 +243,7 @@ StatusOr<json> RunRobust(const JobRequest& r, aero::AeroTableCache* cache) {
                      {"lower", p.lower.value},
                      {"lower_frequency_hz", p.lower.omega / (2.0 * std::numbers::pi)}});
   out["sweep"] = sweep;
+  AddProvenance(s.ws, nullptr, &out);
   return out;
 }
 

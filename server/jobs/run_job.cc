@@ -19,32 +19,7 @@ namespace {
 
 using nlohmann::json;
 
-// ---- provenance (server engineer; additive) ---------------------------------
-// Solver settings behind a result, added as its "provenance" object: theory,
-// aerodynamic table (k-grid size, k_max, b_ref), modes and, for p-k, the
-// options. Per-point convergence and tracking flags stay on the points
-// (branches[].points[].converged / correlation / reassigned). The server adds
-// provenance.server (id, version, threads) on top.
 const aeroelastic::PkOptions kPkOptionsUsed{};  // RunFlutter calls SolvePk with the defaults
-
-void AddProvenance(const aeroelastic::WingSystem& ws, const aeroelastic::PkOptions* pk, json* out) {
-  json p;
-  p["theory"] = aero::TheoryName(ws.table->theory());
-  p["table"] = {{"k_points", ws.table->k_grid().size()},
-                {"k_max", ws.table->k_max()},
-                {"b_ref_m", ws.table->b_ref()},
-                {"modes", ws.table->num_modes()}};
-  p["modes"] = ws.modal.num_modes();
-  p["density_kg_m3"] = ws.system.density;
-  if (pk)
-    p["pk"] = {{"tolerance", pk->tolerance},
-               {"max_iterations", pk->max_iterations},
-               {"min_correlation", pk->min_correlation},
-               {"max_refinements", pk->max_refinements},
-               {"refine_crossings", pk->refine_crossings},
-               {"crossing_tolerance", pk->crossing_tolerance}};
-  (*out)["provenance"] = p;
-}
 
 StatusOr<json> RunModes(const JobRequest& r) {
   AEROMU_ASSIGN_OR_RETURN(const Prepared p, Prepare(r));
@@ -116,11 +91,12 @@ StatusOr<json> RunFrf(const JobRequest& r, aero::AeroTableCache* cache) {
   AEROMU_RETURN_IF_ERROR(CheckList(r.speeds_m_s, "speed", 1, true));
   AEROMU_RETURN_IF_ERROR(CheckList(r.frequencies_hz, "freqs", kMaxFrequencies, false));
   const double u = r.speeds_m_s.front();
+  AEROMU_ASSIGN_OR_RETURN(const TableEnvelope env,
+                          Envelope(r, u, *std::max_element(r.frequencies_hz.begin(), r.frequencies_hz.end())));
   aeroelastic::WingSystemOptions wo;
   wo.theory = p.theory;
-  wo.min_speed_m_s = u;
-  wo.max_omega = 2.0 * std::numbers::pi *
-                 *std::max_element(r.frequencies_hz.begin(), r.frequencies_hz.end());
+  wo.min_speed_m_s = env.min_speed_m_s;
+  wo.max_omega = env.max_omega_rad_s;
   AEROMU_ASSIGN_OR_RETURN(const aeroelastic::WingSystem ws,
                           aeroelastic::BuildWingSystem(p.model, p.hash, cache, wo));
   AEROMU_ASSIGN_OR_RETURN(const std::vector<int> rows, SensorRows(ws.modal, r.sensors));
@@ -167,33 +143,45 @@ StatusOr<JobKind> ParseJobKind(const std::string& name) {
   return InvalidArgument("kind = \"" + name + "\": unknown job kind");
 }
 
+StatusOr<json> RunJobDocument(const JobRequest& request, aero::AeroTableCache* cache) {
+  try {
+    switch (request.kind) {
+      case JobKind::kModes: return RunModes(request);
+      case JobKind::kFrf: return RunFrf(request, cache);
+      case JobKind::kFlutter: return RunFlutter(request, cache);
+      case JobKind::kMu: return RunMu(request);
+      case JobKind::kMuval: return RunMuval(request, cache);
+      case JobKind::kMurs: return RunMurs(request, cache);
+      case JobKind::kRobust: return RunRobust(request, cache);
+    }
+    return Status(StatusCode::kFailedPrecondition,
+                  "job kind " + std::to_string(static_cast<int>(request.kind)) + " is not available");
+  } catch (const std::exception& e) {
+    return Internal(std::string("unexpected exception: ") + e.what());
+  } catch (...) {
+    return Internal("unexpected non-standard exception");
+  }
+}
+
 JobResult RunJob(const JobRequest& request, aero::AeroTableCache* cache) {
   JobResult result;
-  try {
-    StatusOr<json> out = InvalidArgument("unset");
-    switch (request.kind) {
-      case JobKind::kModes: out = RunModes(request); break;
-      case JobKind::kFrf: out = RunFrf(request, cache); break;
-      case JobKind::kFlutter: out = RunFlutter(request, cache); break;
-      case JobKind::kMu: out = RunMu(request); break;
-      case JobKind::kMuval: out = RunMuval(request, cache); break;
-      case JobKind::kMurs: out = RunMurs(request, cache); break;
-      case JobKind::kRobust: out = RunRobust(request, cache); break;
-      default:
-        out = Status(StatusCode::kFailedPrecondition,
-                     std::string("job kind \"") + JobKindName(request.kind) + "\" is not available yet");
-    }
-    if (!out.ok()) {
-      result.status = out.status();
-      return result;
-    }
-    result.json = out->dump();
-  } catch (const std::exception& e) {
-    result.status = Internal(std::string("unexpected exception: ") + e.what());
-  } catch (...) {
-    result.status = Internal("unexpected non-standard exception");
+  StatusOr<json> out = RunJobDocument(request, cache);
+  if (!out.ok()) {
+    result.status = out.status();
+    return result;
   }
+  result.status = PrintDocument(*out, &result.json);
   return result;
+}
+
+Status PrintDocument(const json& doc, std::string* text) {
+  try {
+    *text = doc.dump();
+    return Status::Ok();
+  } catch (const std::exception& e) {  // invalid UTF-8 in a name the request carried
+    text->clear();
+    return Internal(std::string("printing the result: ") + e.what());
+  }
 }
 
 }  // namespace aeromu::jobs

@@ -2,6 +2,10 @@
 // workers and the CLI's embedded server both call this.
 #pragma once
 
+#include <string>
+
+#include <nlohmann/json.hpp>
+
 #include "core/aero/aero_table_cache.h"
 #include "server/jobs/job.h"
 
@@ -9,5 +13,13 @@ namespace aeromu::jobs {
 
 /// Never throws: any exception from below becomes a kInternal status.
 JobResult RunJob(const JobRequest& request, aero::AeroTableCache* cache);
+
+/// The result document RunJob prints, for callers that merge chunk documents
+/// (server, embedded server) without printing and re-parsing them. Never throws.
+StatusOr<nlohmann::json> RunJobDocument(const JobRequest& request, aero::AeroTableCache* cache);
+
+/// doc.dump() as RunJob prints it; kInternal instead of an exception (a name
+/// with invalid UTF-8 cannot be printed).
+Status PrintDocument(const nlohmann::json& doc, std::string* text);
 
 }  // namespace aeromu::jobs

@@ -1,7 +1,11 @@
-// A split FRF sweep merges to exactly the bytes of the whole job.
+// Split sweeps merge to exactly the bytes of the whole job: every chunk sizes
+// its aerodynamic table for the whole job's envelope (SplitJob pins it).
 #include "server/jobs/chunking.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "core/io/model_file.h"
 #include "server/jobs/run_job.h"
@@ -34,6 +38,105 @@ TEST(Chunking, SplitFrfMergesToTheWholeResultBitForBit) {
   const StatusOr<std::string> merged = MergeResults(r, results);
   ASSERT_TRUE(merged.ok()) << merged.status();
   EXPECT_EQ(*merged, whole.json);
+}
+
+JobRequest Kth(JobKind kind) {
+  JobRequest r;
+  r.kind = kind;
+  auto text = io::ReadTextFile(std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml");
+  EXPECT_TRUE(text.ok());
+  r.model_toml = *text;
+  return r;
+}
+
+std::string RunAndMerge(const JobRequest& r, int chunks, aero::AeroTableCache* cache) {
+  std::vector<std::string> results;
+  for (const JobRequest& p : SplitJob(r, chunks)) {
+    const JobResult pr = RunJob(p, cache);
+    EXPECT_TRUE(pr.status.ok()) << pr.status;
+    results.push_back(pr.json);
+  }
+  const StatusOr<std::string> merged = MergeResults(r, results);
+  EXPECT_TRUE(merged.ok()) << merged.status();
+  return merged.ok() ? *merged : std::string();
+}
+
+TEST(Chunking, WideFrfSweepChunksShareTheWholeJobsTable) {
+  // 0.5 ... 150 Hz at 12 m/s: the top chunk alone would need a larger k_max than
+  // the bottom chunk alone, so without the pinned envelope the chunks' tables
+  // (and bits) would differ.
+  JobRequest r = Kth(JobKind::kFrf);
+  r.theory = "strip";
+  r.speeds_m_s = {12.0};
+  for (int i = 0; i < 300; ++i) r.frequencies_hz.push_back(0.5 + 0.5 * i);
+  aero::AeroTableCache cache;
+  const JobResult whole = RunJob(r, &cache);
+  ASSERT_TRUE(whole.status.ok()) << whole.status;
+  const std::vector<JobRequest> parts = SplitJob(r, 5);
+  for (const JobRequest& p : parts) {
+    EXPECT_EQ(p.envelope_min_speed_m_s, 12.0);
+    EXPECT_EQ(p.envelope_max_frequency_hz, 150.0);
+  }
+  JobRequest alone = parts.front();
+  alone.envelope_max_frequency_hz = 0.0;
+  const nlohmann::json own = nlohmann::json::parse(RunJob(alone, &cache).json);
+  const nlohmann::json all = nlohmann::json::parse(whole.json);
+  EXPECT_LT(own["provenance"]["table"]["k_max"].get<double>(), all["provenance"]["table"]["k_max"].get<double>())
+      << "the test no longer exercises differing tables";
+  EXPECT_EQ(RunAndMerge(r, 5, &cache), whole.json);
+}
+
+TEST(Chunking, MursSplitPerSpeedAndPerFrequencyBandIsBitIdentical) {
+  JobRequest r = Kth(JobKind::kMurs);
+  r.alpha = 0.1;
+  r.speeds_m_s = {0.5, 2.0, 8.0, 32.0};  // the lowest speed sets k_max: chunks alone would differ
+  r.frequencies_hz = {2.0, 20.0};
+  aero::AeroTableCache cache;
+  const JobResult whole = RunJob(r, &cache);
+  ASSERT_TRUE(whole.status.ok()) << whole.status;
+  EXPECT_EQ(SplitJob(r, 4).back().speeds_m_s, std::vector<double>{32.0});
+  EXPECT_EQ(RunAndMerge(r, 4, &cache), whole.json);
+  // One speed: split along the frequencies instead.
+  r.speeds_m_s = {15.0};
+  r.frequencies_hz = {1.0, 2.0, 3.0, 4.0, 30.0};
+  const JobResult one = RunJob(r, &cache);
+  ASSERT_TRUE(one.status.ok()) << one.status;
+  ASSERT_EQ(SplitJob(r, 2).size(), 2u);
+  EXPECT_EQ(SplitJob(r, 2)[0].frequencies_hz.size(), 3u);
+  EXPECT_EQ(RunAndMerge(r, 2, &cache), one.json);
+}
+
+TEST(Chunking, EnvelopeMustCoverTheRequestsPoints) {
+  JobRequest r = Kth(JobKind::kFrf);
+  r.speeds_m_s = {12.0};
+  r.frequencies_hz = {1.0, 5.0};
+  r.envelope_max_frequency_hz = 4.0;
+  JobResult res = RunJob(r, nullptr);
+  EXPECT_EQ(res.status.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(res.status.message().find("envelope_max_frequency_hz = 4"), std::string::npos) << res.status;
+  r.envelope_max_frequency_hz = 0.0;
+  r.envelope_min_speed_m_s = 13.0;
+  res = RunJob(r, nullptr);
+  EXPECT_NE(res.status.message().find("envelope_min_speed_m_s = 13"), std::string::npos) << res.status;
+  r.envelope_min_speed_m_s = std::nan("");
+  res = RunJob(r, nullptr);
+  EXPECT_NE(res.status.message().find("envelope_min_speed_m_s = nan"), std::string::npos) << res.status;
+}
+
+TEST(Chunking, ChunksWithOtherProvenanceAreNotMerged) {
+  JobRequest r;
+  r.kind = JobKind::kMurs;
+  const std::string a = R"({"points":[1],"provenance":{"table":{"k_max":2.0}}})";
+  const std::string b = R"({"points":[2],"provenance":{"table":{"k_max":4.0}}})";
+  const StatusOr<std::string> merged = MergeResults(r, {a, b});
+  ASSERT_FALSE(merged.ok());
+  EXPECT_EQ(merged.status().code(), StatusCode::kFailedPrecondition);
+  const StatusOr<std::string> same = MergeResults(r, {a, a});
+  ASSERT_TRUE(same.ok()) << same.status();
+  EXPECT_EQ(nlohmann::json::parse(*same)["points"], nlohmann::json::parse("[1,1]"));
+  EXPECT_EQ(MergeResults(r, {a, R"({"provenance":{"table":{"k_max":2.0}}})"}).status().code(),
+            StatusCode::kInvalidArgument);
+  EXPECT_EQ(MergeResults(r, {a, "not json"}).status().code(), StatusCode::kInvalidArgument);
 }
 
 TEST(Chunking, UnsplittableKindsStayWhole) {
