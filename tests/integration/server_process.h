@@ -2,7 +2,9 @@
 //  * ServerProcess starts `aeromu-server` as a child with the loopback Cyclone
 //    config and a per-test domain id, waits (bounded) for its ServerStatus READY,
 //    stops it by its PID (SIGTERM, then SIGKILL after a bounded wait), can
-//    SIGKILL it, and never leaves a process behind (destructor).
+//    SIGKILL it, and never leaves a process behind (destructor; PR_SET_PDEATHSIG
+//    when the test process dies without running it — so call Start from a
+//    thread that outlives the server, e.g. the test body).
 //  * TestClient is a small DDS client: send a request, cancel it, wait
 //    (bounded) for its result, progress and server status.
 // Every loop is bounded in time. Only the PID this harness forked is signalled.
@@ -13,6 +15,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -97,12 +100,17 @@ class ServerProcess {
     envp.push_back(nullptr);
     const int log_fd = ::open(options.log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (log_fd < 0) return Status(StatusCode::kInternal, "cannot open " + options.log_file);
+    const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) {
       ::close(log_fd);
       return Status(StatusCode::kInternal, "fork failed");
     }
     if (pid == 0) {  // child: only async-signal-safe calls until exec
+      // A test process that crashes (no destructor runs) must not leave its
+      // server behind: the kernel kills the child when the parent dies. The
+      // getppid check closes the race with a parent that died before prctl.
+      if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(126);
       ::dup2(log_fd, 1);
       ::dup2(log_fd, 2);
       ::execve(argv[0], argv.data(), envp.data());

@@ -400,5 +400,44 @@ TEST(ServerProcess, KilledServerIsStoppedByItsPid) {
   EXPECT_EQ(f.server->ExitCode(), -SIGKILL);
 }
 
+// True while `pid` exists and is not a zombie (an orphan's zombie may wait for
+// a PID 1 that does not reap).
+bool Alive(pid_t pid) {
+  auto stat = io::ReadTextFile("/proc/" + std::to_string(pid) + "/stat");
+  if (!stat.ok()) return false;
+  const size_t close = stat->rfind(')');
+  return close != std::string::npos && close + 2 < stat->size() && (*stat)[close + 2] != 'Z';
+}
+
+TEST(ServerProcess, ServerDiesWithATestProcessThatCrashed) {
+  // A test process that dies without running destructors (crash, _exit) must
+  // not leave its server running: the harness sets PR_SET_PDEATHSIG.
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const pid_t test_process = ::fork();
+  ASSERT_GE(test_process, 0);
+  if (test_process == 0) {  // the "test" that crashes after starting a server
+    ServerOptions o = Opts(1);
+    o.domain = kDomainBase + 10;
+    auto s = ServerProcess::Start(o);
+    const pid_t server = s.ok() ? (*s)->pid() : -1;
+    (void)!::write(fds[1], &server, sizeof(server));
+    std::this_thread::sleep_for(300ms);  // let the server get going
+    ::_exit(0);  // no destructor: the ServerProcess never stops it
+  }
+  ::close(fds[1]);
+  pid_t server = -1;
+  ASSERT_EQ(::read(fds[0], &server, sizeof(server)), static_cast<ssize_t>(sizeof(server)));
+  ::close(fds[0]);
+  int status = 0;
+  ASSERT_EQ(::waitpid(test_process, &status, 0), test_process);
+  ASSERT_GT(server, 0);
+  const auto end = Clock::now() + 10s;
+  while (Alive(server) && Clock::now() < end) std::this_thread::sleep_for(20ms);
+  const bool alive = Alive(server);
+  if (alive) ::kill(server, SIGKILL);  // ours (forked by our child): do not leave it
+  EXPECT_FALSE(alive) << "server " << server << " outlived its test process";
+}
+
 }  // namespace
 }  // namespace aeromu::testing
