@@ -234,43 +234,82 @@ BENCHMARK(BM_EchoReply_Dds)->ArgName("doubles")->Arg(0)->Arg(100000)->Unit(bench
 
 // ---- sweep speed-up: 1 server x 1 thread, 2 servers x 1 thread, 1 server x 2 threads
 
-// A compute-heavy sweep: lifting-line FRF of the KTH wing, 40 000 frequencies,
-// one sensor (so JSON printing and parsing weigh less against the solves).
-// Results are verified identical across configurations by the integration tests.
-JobRequest HeavySweep() {
+// The compute-heavy sweep of the issue: mu_RS (Eq. 14) of the KTH wing with all
+// 42 circulation coefficients uncertain (alpha = 0.13), 8 speeds x 29
+// frequencies = 232 mu problems. 8 speeds split evenly over 2 servers (per
+// speed) and over 2 x chunks_per_thread server chunks.
+JobRequest MursSweep() {
+  JobRequest r;
+  r.kind = aeromu::jobs::JobKind::kMurs;
+  r.model_toml = aeromu::io::ReadTextFile(kKth).value();
+  r.alpha = 0.13;
+  r.uncertain_coefficients = {"all"};
+  for (int i = 0; i < 8; ++i) r.speeds_m_s.push_back(10.0 + i);
+  for (int i = 0; i < 29; ++i) r.frequencies_hz.push_back(1.0 + 0.25 * i);
+  return r;
+}
+
+// A sweep bound by the result's size rather than by computing: lifting-line FRF
+// of the KTH wing, 40 000 frequencies, one sensor (3.1 MB of JSON).
+JobRequest FrfSweep() {
   JobRequest r = Frf(40000, 0.0005);
   r.sensors = {"y1"};
   return r;
 }
 
+JobRequest SweepFor(int64_t kind) { return kind == 0 ? MursSweep() : FrfSweep(); }
+
+// Arguments: kind (0 = murs, 1 = frf), servers, threads per server.
 void BM_Sweep_Dds(benchmark::State& state) {
-  const int servers_n = static_cast<int>(state.range(0));
-  const int threads = static_cast<int>(state.range(1));
-  const int domain = 213 + servers_n * 2 + threads;
+  const int servers_n = static_cast<int>(state.range(1));
+  const int threads = static_cast<int>(state.range(2));
+  const int domain = 221 + static_cast<int>(state.range(0)) * 3 + (servers_n - 1) + (threads - 1) * 2;  // 221..226
   auto servers = StartServers(domain, servers_n, threads);
   Client client = MakeClient(domain);
   if (!client.WaitForServers(static_cast<size_t>(servers_n), 20s).ok()) return state.SkipWithError("no server");
   SubmitOptions so;  // automatic: one chunk per live server
-  const JobRequest r = HeavySweep();
+  const JobRequest r = SweepFor(state.range(0));
   RunOnce(state, client, r, so);  // warm the servers' table caches
   for (auto _ : state) RunOnce(state, client, r, so);
 }
 BENCHMARK(BM_Sweep_Dds)
-    ->ArgNames({"servers", "threads"})
+    ->ArgNames({"murs0_frf1", "servers", "threads"})
+    ->Args({0, 1, 1})
+    ->Args({0, 2, 1})
+    ->Args({0, 1, 2})
+    ->Args({1, 1, 1})
+    ->Args({1, 2, 1})
+    ->Args({1, 1, 2})
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The same sweeps in the CLI's embedded server (no DDS).
+void BM_Sweep_Embedded(benchmark::State& state) {
+  Client client = MakeClient(0, /*embedded=*/true, static_cast<int>(state.range(1)));
+  SubmitOptions so;
+  const JobRequest r = SweepFor(state.range(0));
+  RunOnce(state, client, r, so);
+  for (auto _ : state) RunOnce(state, client, r, so);
+}
+BENCHMARK(BM_Sweep_Embedded)
+    ->ArgNames({"murs0_frf1", "threads"})
+    ->Args({0, 1})
+    ->Args({0, 2})
     ->Args({1, 1})
-    ->Args({2, 1})
     ->Args({1, 2})
     ->Iterations(3)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-void BM_Sweep_Embedded(benchmark::State& state) {
-  Client client = MakeClient(0, /*embedded=*/true, static_cast<int>(state.range(0)));
-  SubmitOptions so;
-  const JobRequest r = HeavySweep();
-  RunOnce(state, client, r, so);
-  for (auto _ : state) RunOnce(state, client, r, so);
+// The murs sweep in process, one thread, no client or server: the reference
+// the speed-ups are judged against.
+void BM_Sweep_RunJob(benchmark::State& state) {
+  const JobRequest r = SweepFor(state.range(0));
+  aeromu::aero::AeroTableCache cache;
+  (void)aeromu::jobs::RunJob(r, &cache);
+  for (auto _ : state) benchmark::DoNotOptimize(aeromu::jobs::RunJob(r, &cache).json.size());
 }
-BENCHMARK(BM_Sweep_Embedded)->ArgName("threads")->Arg(1)->Arg(2)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Sweep_RunJob)->ArgName("murs0_frf1")->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
