@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <stop_token>
 #include <thread>
 
 #include "client/internal.h"
@@ -24,6 +25,7 @@ struct LocalSweep {
   size_t remaining = 0;              // Guarded by LocalBackend::mu_.
   uint64_t points_done = 0;          // Guarded by LocalBackend::mu_.
   uint64_t points_total = 0;
+  std::stop_source stop;  // requested on cancel: its running chunks end early
 };
 
 uint64_t Points(const jobs::JobRequest& r) {
@@ -116,6 +118,7 @@ class LocalBackend final : public Backend {
         scan_cancel_ = false;
         for (auto it = sweeps_.begin(); it != sweeps_.end();) {
           if (it->second->state->cancel_requested) {
+            it->second->stop.request_stop();
             it->second->state->Finish(Cancelled("job " + std::to_string(it->first) + " cancelled"), "");
             it = sweeps_.erase(it);
           } else {
@@ -143,7 +146,7 @@ class LocalBackend final : public Backend {
         std::lock_guard<std::mutex> l(st.mu);
         st.chunks[chunk].attempts = 1;
       }
-      StatusOr<nlohmann::json> r = jobs::RunJobDocument(sweep->parts[chunk], &cache_);
+      StatusOr<nlohmann::json> r = jobs::RunJobDocument(sweep->parts[chunk], &cache_, sweep->stop.get_token());
       lock.lock();
       if (!sweeps_.count(id)) continue;  // failed or cancelled meanwhile
       if (st.cancel_requested) r = Cancelled("job " + std::to_string(id) + " cancelled");

@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <optional>
+#include <stop_token>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -91,6 +92,7 @@ struct Job {
   std::vector<nlohmann::json> part_docs;  // result documents, printed once when merged
   std::size_t next = 0, done = 0, running = 0;
   CancelReason cancel = CancelReason::kNone;
+  std::stop_source stop;                   // requested with `cancel`: running chunks end early
   std::optional<jobs::JobResult> failure;  // first failing chunk
   bool finalized = false;
   Clock::time_point last_progress;
@@ -307,6 +309,7 @@ struct Server::Impl {
       std::shared_ptr<Job> job = FindLocked(key, &queued);
       if (!job || job->cancel != CancelReason::kNone) return job != nullptr;
       job->cancel = reason;
+      job->stop.request_stop();
       if (queued) {
         queue_.erase(std::find(queue_.begin(), queue_.end(), job));
         finalize_now = job;
@@ -550,7 +553,7 @@ struct Server::Impl {
       jobs::JobRequest part = job->parts[index];  // parts[] is not resized while the job is held
       part.model_toml = job->request.model_toml;
       part.measured = job->request.measured;
-      r = jobs::RunJobDocument(part, &cache);  // never throws; the catch is a second guard
+      r = jobs::RunJobDocument(part, &cache, job->stop.get_token());  // never throws; the catch is a second guard
     } catch (const std::exception& e) {
       r = Internal(std::string("unexpected exception: ") + e.what());
     } catch (...) {

@@ -265,8 +265,10 @@ StatusOr<PkResult> SolvePk(const AeroelasticSystem& system, const std::vector<do
     if (!first[j].converged) ++result.summary.unconverged_points;
     result.branches[j].points.push_back(std::move(first[j]));
   }
-  for (std::size_t i = 1; i < speeds.size(); ++i)
+  for (std::size_t i = 1; i < speeds.size(); ++i) {
+    if (options.stop.stop_requested()) return Cancelled("p-k sweep cancelled at " + std::to_string(speeds[i]) + " m/s");
     AEROMU_RETURN_IF_ERROR(sweep.Step(speeds[i], true, 0));
+  }
 
   for (const PkBranch& br : result.branches) {
     for (std::size_t i = 1; i < br.points.size(); ++i) {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <complex>
+#include <stop_token>
 #include <vector>
 
 #include "core/aeroelastic/aeroelastic_system.h"
@@ -21,6 +22,9 @@ struct PkOptions {
   int max_refinements = 8;         ///< Halvings allowed per requested speed step.
   bool refine_crossings = true;    ///< Root-find every Re p = 0 crossing in u.
   double crossing_tolerance = 1e-9;  ///< Relative tolerance on the crossing speed.
+  /// Polled before every requested speed: a stop request ends the sweep with
+  /// kCancelled (the server's job cancellation).
+  std::stop_token stop;
   Status Validate() const;
 };
 

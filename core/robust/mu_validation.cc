@@ -17,6 +17,7 @@ StatusOr<MuValResult> ComputeMuVal(const aeroelastic::AeroelasticSystem& system,
   result.min_mu_val_upper = inf;
   double alpha0 = uncertainty.alpha;
   for (std::size_t i = 0; i < data.size(); ++i) {
+    if (options.stop.stop_requested()) return Cancelled("muval cancelled at measured point " + std::to_string(i));
     const MeasuredFrf& d = data[i];
     if (!(std::isfinite(d.g.real()) && std::isfinite(d.g.imag()))) {
       std::ostringstream os;

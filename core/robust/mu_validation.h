@@ -8,6 +8,7 @@
 
 #include <complex>
 #include <optional>
+#include <stop_token>
 #include <vector>
 
 #include "core/robust/lft.h"
@@ -25,6 +26,7 @@ struct MeasuredFrf {
 struct MuValOptions {
   LftRealisation realisation = LftRealisation::kMinimal;
   mu::MuOptions mu;
+  std::stop_token stop;  ///< Polled per measured point; a stop request gives kCancelled.
 };
 
 struct MuValPoint {

@@ -204,6 +204,7 @@ StatusOr<RobustFlutterResult> ComputeRobustFlutterSpeed(const aeroelastic::Aeroe
   auto peak_at = [&](double u) -> StatusOr<MuRsSpeedResult> {
     for (const MuRsSpeedResult& e : evaluated)
       if (e.speed_m_s == u) return e;
+    if (options.pk.stop.stop_requested()) return Cancelled("robust flutter search cancelled at " + std::to_string(u) + " m/s");
     AEROMU_ASSIGN_OR_RETURN(const std::vector<cd> poles, PolesAt(system, pk, u, options.pk));
     AEROMU_ASSIGN_OR_RETURN(MuRsSpeedResult r, SweepMuRs(system, unc, u, poles, options.murs));
     out.mu_evaluations += r.mu_evaluations;
@@ -222,6 +223,7 @@ StatusOr<RobustFlutterResult> ComputeRobustFlutterSpeed(const aeroelastic::Aeroe
   auto scan_at = [&](double u) -> StatusOr<MuRsSpeedResult> {
     for (const MuRsSpeedResult& e : scanned)
       if (e.speed_m_s == u) return e;
+    if (options.pk.stop.stop_requested()) return Cancelled("robust flutter scan cancelled at " + std::to_string(u) + " m/s");
     AEROMU_ASSIGN_OR_RETURN(const std::vector<cd> poles, PolesAt(system, pk, u, options.pk));
     AEROMU_ASSIGN_OR_RETURN(MuRsSpeedResult r, SweepMuRs(system, unc, u, poles, scan_options));
     out.mu_evaluations += r.mu_evaluations;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <optional>
+#include <stop_token>
 #include <vector>
 
 #include "core/aeroelastic/pk_method.h"
@@ -62,7 +63,7 @@ StatusOr<MuRsSpeedResult> SweepMuRs(const aeroelastic::AeroelasticSystem& system
 
 struct RobustFlutterOptions {
   MuRsOptions murs;
-  aeroelastic::PkOptions pk;
+  aeroelastic::PkOptions pk;  ///< Its stop token also stops the mu_RS scan and bisections.
   double speed_tolerance_m_s = 1e-3;  ///< Bisection stops at this bracket width.
 };
 

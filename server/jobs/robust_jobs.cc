@@ -135,7 +135,7 @@ StatusOr<json> RunMu(const JobRequest& r) {
   return out;
 }
 
-StatusOr<json> RunMuval(const JobRequest& r, aero::AeroTableCache* cache) {
+StatusOr<json> RunMuval(const JobRequest& r, aero::AeroTableCache* cache, std::stop_token stop) {
   if (r.measured.empty()) return InvalidArgument("data: no measured points");
   double min_u = std::numeric_limits<double>::infinity(), max_f = 0.0;
   for (const MeasuredPoint& p : r.measured) {
@@ -153,6 +153,7 @@ StatusOr<json> RunMuval(const JobRequest& r, aero::AeroTableCache* cache) {
   if (data.empty()) return InvalidArgument("--sensor: no measured point for the selected sensors");
   robust::MuValOptions mo;
   mo.realisation = s.realisation;
+  mo.stop = stop;
   AEROMU_ASSIGN_OR_RETURN(const robust::MuValResult res, robust::ComputeMuVal(s.ws.system, s.unc, data, mo));
   json out;
   out["model"] = s.prepared.model.name;
@@ -184,7 +185,7 @@ StatusOr<json> RunMuval(const JobRequest& r, aero::AeroTableCache* cache) {
   return out;
 }
 
-StatusOr<json> RunMurs(const JobRequest& r, aero::AeroTableCache* cache) {
+StatusOr<json> RunMurs(const JobRequest& r, aero::AeroTableCache* cache, std::stop_token stop) {
   AEROMU_RETURN_IF_ERROR(CheckList(r.speeds_m_s, "speeds", kMaxSpeeds, true));
   AEROMU_RETURN_IF_ERROR(CheckList(r.frequencies_hz, "freqs", kMaxFrequencies, true));
   if (r.speeds_m_s.size() * r.frequencies_hz.size() > kMaxFrequencies)
@@ -198,6 +199,7 @@ StatusOr<json> RunMurs(const JobRequest& r, aero::AeroTableCache* cache) {
   json pts = json::array();
   for (double u : r.speeds_m_s)
     for (double f : r.frequencies_hz) {
+      if (stop.stop_requested()) return Cancelled("murs cancelled at " + std::to_string(u) + " m/s");
       AEROMU_ASSIGN_OR_RETURN(const mu::MuResult m,
                               robust::ComputeMuRs(s.ws.system, s.unc, 2.0 * std::numbers::pi * f, u, o));
       pts.push_back({{"speed_m_s", u}, {"frequency_hz", f}, {"upper", m.upper}, {"lower", m.lower}});
@@ -211,7 +213,7 @@ StatusOr<json> RunMurs(const JobRequest& r, aero::AeroTableCache* cache) {
   return out;
 }
 
-StatusOr<json> RunRobust(const JobRequest& r, aero::AeroTableCache* cache) {
+StatusOr<json> RunRobust(const JobRequest& r, aero::AeroTableCache* cache, std::stop_token stop) {
   AEROMU_RETURN_IF_ERROR(CheckList(r.speeds_m_s, "speeds", kMaxSpeeds, true));
   for (std::size_t i = 1; i < r.speeds_m_s.size(); ++i)
     if (!(r.speeds_m_s[i] > r.speeds_m_s[i - 1]))
@@ -219,6 +221,7 @@ StatusOr<json> RunRobust(const JobRequest& r, aero::AeroTableCache* cache) {
   AEROMU_ASSIGN_OR_RETURN(const RobustSetup s, SetUp(r, cache, r.speeds_m_s.front(), 0.0));
   robust::RobustFlutterOptions o;
   o.murs.realisation = s.realisation;
+  o.pk.stop = stop;
   AEROMU_ASSIGN_OR_RETURN(const robust::RobustFlutterResult res,
                           robust::ComputeRobustFlutterSpeed(s.ws.system, s.unc, r.speeds_m_s, o));
   auto opt = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };

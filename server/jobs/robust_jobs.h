@@ -2,6 +2,8 @@
 // measured FRFs (Eq. 13), mu_RS sweeps (Eq. 14) and the robust flutter speed.
 #pragma once
 
+#include <stop_token>
+
 #include <nlohmann/json.hpp>
 
 #include "core/aero/aero_table_cache.h"
@@ -11,10 +13,11 @@ namespace aeromu::jobs {
 
 /// `aeromu mu`: model_toml holds the matrix JSON of shared/contracts/cli.md.
 StatusOr<nlohmann::json> RunMu(const JobRequest& r);
-StatusOr<nlohmann::json> RunMuval(const JobRequest& r, aero::AeroTableCache* cache);
+/// `stop`: the caller's cancellation, polled between points (kCancelled).
+StatusOr<nlohmann::json> RunMuval(const JobRequest& r, aero::AeroTableCache* cache, std::stop_token stop = {});
 /// mu_RS bounds on the speeds x frequencies grid ("points", splittable by speed).
-StatusOr<nlohmann::json> RunMurs(const JobRequest& r, aero::AeroTableCache* cache);
-StatusOr<nlohmann::json> RunRobust(const JobRequest& r, aero::AeroTableCache* cache);
+StatusOr<nlohmann::json> RunMurs(const JobRequest& r, aero::AeroTableCache* cache, std::stop_token stop = {});
+StatusOr<nlohmann::json> RunRobust(const JobRequest& r, aero::AeroTableCache* cache, std::stop_token stop = {});
 
 /// Synthetic measured FRFs in the CSV format of cli.md: the model with its gammas
 /// perturbed by a seeded random Delta of radius `delta_radius` (Eq. 8, alpha =

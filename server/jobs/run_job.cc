@@ -19,7 +19,7 @@ namespace {
 
 using nlohmann::json;
 
-const aeroelastic::PkOptions kPkOptionsUsed{};  // RunFlutter calls SolvePk with the defaults
+const aeroelastic::PkOptions kPkOptionsUsed{};  // RunFlutter calls SolvePk with the defaults (and a stop token)
 
 StatusOr<json> RunModes(const JobRequest& r) {
   AEROMU_ASSIGN_OR_RETURN(const Prepared p, Prepare(r));
@@ -37,7 +37,7 @@ StatusOr<json> RunModes(const JobRequest& r) {
   return out;
 }
 
-StatusOr<json> RunFlutter(const JobRequest& r, aero::AeroTableCache* cache) {
+StatusOr<json> RunFlutter(const JobRequest& r, aero::AeroTableCache* cache, std::stop_token stop) {
   AEROMU_ASSIGN_OR_RETURN(const Prepared p, Prepare(r));
   AEROMU_RETURN_IF_ERROR(CheckList(r.speeds_m_s, "speeds", kMaxSpeeds, true));
   aeroelastic::WingSystemOptions wo;
@@ -45,7 +45,9 @@ StatusOr<json> RunFlutter(const JobRequest& r, aero::AeroTableCache* cache) {
   wo.min_speed_m_s = *std::min_element(r.speeds_m_s.begin(), r.speeds_m_s.end());
   AEROMU_ASSIGN_OR_RETURN(const aeroelastic::WingSystem ws,
                           aeroelastic::BuildWingSystem(p.model, p.hash, cache, wo));
-  AEROMU_ASSIGN_OR_RETURN(const aeroelastic::PkResult pk, aeroelastic::SolvePk(ws.system, r.speeds_m_s));
+  aeroelastic::PkOptions pk_options = kPkOptionsUsed;
+  pk_options.stop = stop;
+  AEROMU_ASSIGN_OR_RETURN(const aeroelastic::PkResult pk, aeroelastic::SolvePk(ws.system, r.speeds_m_s, pk_options));
   json out;
   out["model"] = p.model.name;
   out["model_hash"] = p.hash;
@@ -143,16 +145,17 @@ StatusOr<JobKind> ParseJobKind(const std::string& name) {
   return InvalidArgument("kind = \"" + name + "\": unknown job kind");
 }
 
-StatusOr<json> RunJobDocument(const JobRequest& request, aero::AeroTableCache* cache) {
+StatusOr<json> RunJobDocument(const JobRequest& request, aero::AeroTableCache* cache, std::stop_token stop) {
+  if (stop.stop_requested()) return Cancelled("cancelled before it started");
   try {
     switch (request.kind) {
       case JobKind::kModes: return RunModes(request);
       case JobKind::kFrf: return RunFrf(request, cache);
-      case JobKind::kFlutter: return RunFlutter(request, cache);
+      case JobKind::kFlutter: return RunFlutter(request, cache, stop);
       case JobKind::kMu: return RunMu(request);
-      case JobKind::kMuval: return RunMuval(request, cache);
-      case JobKind::kMurs: return RunMurs(request, cache);
-      case JobKind::kRobust: return RunRobust(request, cache);
+      case JobKind::kMuval: return RunMuval(request, cache, stop);
+      case JobKind::kMurs: return RunMurs(request, cache, stop);
+      case JobKind::kRobust: return RunRobust(request, cache, stop);
     }
     return Status(StatusCode::kFailedPrecondition,
                   "job kind " + std::to_string(static_cast<int>(request.kind)) + " is not available");

@@ -2,6 +2,7 @@
 // workers and the CLI's embedded server both call this.
 #pragma once
 
+#include <stop_token>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -16,7 +17,9 @@ JobResult RunJob(const JobRequest& request, aero::AeroTableCache* cache);
 
 /// The result document RunJob prints, for callers that merge chunk documents
 /// (server, embedded server) without printing and re-parsing them. Never throws.
-StatusOr<nlohmann::json> RunJobDocument(const JobRequest& request, aero::AeroTableCache* cache);
+/// `stop` cancels it between points (p-k speeds, mu problems): kCancelled.
+StatusOr<nlohmann::json> RunJobDocument(const JobRequest& request, aero::AeroTableCache* cache,
+                                        std::stop_token stop = {});
 
 /// doc.dump() as RunJob prints it; kInternal instead of an exception (a name
 /// with invalid UTF-8 cannot be printed).

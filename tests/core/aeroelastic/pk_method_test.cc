@@ -120,5 +120,16 @@ TEST(MaximumAssignment, FindsTheBestPermutation) {
   EXPECT_EQ(MaximumAssignment(s), (std::vector<int>{1, 0, 2}));
 }
 
+TEST(SolvePk, StopRequestEndsTheSweepWithCancelled) {
+  const AeroelasticSystem s = CrossingSystem();
+  std::stop_source stop;
+  PkOptions o;
+  o.stop = stop.get_token();
+  ASSERT_TRUE(SolvePk(s, {1.0, 2.0, 3.0}, o).ok());  // a token nobody stops changes nothing
+  stop.request_stop();
+  const StatusOr<PkResult> r = SolvePk(s, {1.0, 2.0, 3.0}, o);
+  EXPECT_EQ(r.status().code(), StatusCode::kCancelled) << r.status();
+}
+
 }  // namespace
 }  // namespace aeromu::aeroelastic

@@ -93,5 +93,16 @@ TEST(MuVal, ModalParticipationNeedsAtLeastAsMuchUncertainty) {
   EXPECT_GE(rm->alpha_required_lower_bound, rp->alpha_required_lower_bound * (1.0 - 1e-9));
 }
 
+TEST(MuVal, StopRequestEndsItWithCancelled) {
+  const auto& sys = KthLiftingLine().system;
+  const UncertaintyModel unc = UncertaintyModel::Paper(sys.num_modes(), 7);
+  std::stop_source stop;
+  stop.request_stop();
+  MuValOptions o;
+  o.stop = stop.get_token();
+  const auto r = ComputeMuVal(sys, unc, {MeasuredFrf{12.0, 3.0, 0, {1e-3, 0.0}}}, o);
+  EXPECT_EQ(r.status().code(), StatusCode::kCancelled) << r.status();
+}
+
 }  // namespace
 }  // namespace aeromu::robust

@@ -43,6 +43,18 @@ TEST(RobustFlutter, KthWingRobustSpeedBelowNominal) {
   EXPECT_LE(*r->robust_speed_upper_m_s, *r->robust_speed_lower_m_s + 1e-3);
 }
 
+TEST(RobustFlutter, StopRequestEndsTheSearchWithCancelled) {
+  const auto& sys = KthLiftingLine().system;
+  UncertaintyModel unc = UncertaintyModel::Paper(sys.num_modes(), 7);
+  unc.alpha = 0.13;
+  std::stop_source stop;
+  stop.request_stop();
+  RobustFlutterOptions o;
+  o.pk.stop = stop.get_token();
+  const auto r = ComputeRobustFlutterSpeed(sys, unc, Range(5.0, 30.0, 0.5), o);
+  EXPECT_EQ(r.status().code(), StatusCode::kCancelled) << r.status();
+}
+
 }  // namespace
 }  // namespace aeromu::robust
 
