@@ -39,14 +39,6 @@ wire::Qos RequestWriterQos() {
 
 enum Token : intptr_t { kGuardToken = 1, kStatusToken, kResultToken, kProgressToken };
 
-uint64_t Points(const jobs::JobRequest& r) {
-  switch (r.kind) {
-    case jobs::JobKind::kFrf: return r.frequencies_hz.size();
-    case jobs::JobKind::kMurs: return r.speeds_m_s.size() * std::max<size_t>(r.frequencies_hz.size(), 1);
-    default: return 1;
-  }
-}
-
 struct ServerEntry {
   ServerInfo info;
   bool alive = false;
@@ -550,7 +542,7 @@ class DdsBackend final : public Backend {
         ch.request.header.client_id = client_id_;
         ch.request.header.job_id = parts.size() == 1 ? sweep_id : ++next_job_id_;
         ch.request.chunk = wire::ChunkInfoValue{sweep_id, ch.index, static_cast<uint32_t>(parts.size())};
-        ch.points_total = std::max<uint64_t>(Points(parts[c]), 1);
+        ch.points_total = std::max<uint64_t>(jobs::SweepPoints(parts[c]), 1);
         by_job_[ch.request.header.job_id] = {sweep_id, ch.index};
         reports.push_back(ChunkReport{ch.index, ch.request.header.job_id, "", 0, false});
         sweep.chunks.push_back(std::move(ch));

@@ -28,14 +28,6 @@ struct LocalSweep {
   std::stop_source stop;  // requested on cancel: its running chunks end early
 };
 
-uint64_t Points(const jobs::JobRequest& r) {
-  switch (r.kind) {
-    case jobs::JobKind::kFrf: return r.frequencies_hz.size();
-    case jobs::JobKind::kMurs: return r.speeds_m_s.size() * std::max<size_t>(r.frequencies_hz.size(), 1);
-    default: return 1;
-  }
-}
-
 class LocalBackend final : public Backend {
  public:
   explicit LocalBackend(const ClientOptions& options) : client_id_(options.client_id) {
@@ -75,7 +67,7 @@ class LocalBackend final : public Backend {
     sweep->parts = jobs::SplitJob(request, max_chunks);
     sweep->results.resize(sweep->parts.size());
     sweep->remaining = sweep->parts.size();
-    for (const jobs::JobRequest& p : sweep->parts) sweep->points_total += Points(p);
+    for (const jobs::JobRequest& p : sweep->parts) sweep->points_total += jobs::SweepPoints(p);
 
     auto state = std::make_shared<SweepState>();
     state->deadline = Clock::now() + options.timeout;
@@ -153,12 +145,19 @@ class LocalBackend final : public Backend {
       if (!r.ok()) {
         sweeps_.erase(id);
         lock.unlock();
-        st.Finish(r.status(), "");
+        Status status = r.status();
+        // The whole job's status, as the server reports it: a chunk's message
+        // names a point by its index within the chunk.
+        if (sweep->parts.size() > 1 && status.code() != StatusCode::kCancelled) {
+          const StatusOr<nlohmann::json> whole = jobs::RunJobDocument(sweep->request, &cache_, sweep->stop.get_token());
+          if (!whole.ok()) status = whole.status();
+        }
+        st.Finish(status, "");
         lock.lock();
         continue;
       }
       sweep->results[chunk] = std::move(r).value();
-      sweep->points_done += Points(sweep->parts[chunk]);
+      sweep->points_done += jobs::SweepPoints(sweep->parts[chunk]);
       const bool last = --sweep->remaining == 0;
       if (last) sweeps_.erase(id);
       Progress p;

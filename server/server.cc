@@ -460,7 +460,7 @@ struct Server::Impl {
 
   int ChunksFor(const jobs::JobRequest& r) const {
     if (!jobs::IsSplittable(r.kind)) return 1;
-    const std::size_t n = r.kind == jobs::JobKind::kFrf ? r.frequencies_hz.size() : r.speeds_m_s.size();
+    const std::size_t n = jobs::SweepPoints(r);
     const std::size_t by_threads = static_cast<std::size_t>(config.threads) * static_cast<std::size_t>(config.chunks_per_thread);
     const std::size_t by_size = (n + config.max_points_per_chunk - 1) / config.max_points_per_chunk;
     return static_cast<int>(std::min<std::size_t>({std::max(by_threads, by_size), std::max<std::size_t>(n, 1),
@@ -499,14 +499,13 @@ struct Server::Impl {
       }
       if (fresh) {
         MarkDirty();
-        // Split a skeleton without the bulky model and measured data, so that
-        // 256 chunks of a 4 MiB model do not hold 256 copies; RunChunk puts
-        // them back for the chunk it runs.
+        // Split a skeleton without the bulky model, so that 256 chunks of a
+        // 4 MiB model do not hold 256 copies; RunChunk puts it back for the
+        // chunk it runs. (Measured data is split, muval's axis, not copied.)
         std::vector<jobs::JobRequest> parts;
         try {
           jobs::JobRequest skeleton = job->request;
           skeleton.model_toml.clear();
-          skeleton.measured.clear();
           parts = jobs::SplitJob(skeleton, ChunksFor(skeleton));
         } catch (...) {
           parts.clear();
@@ -514,7 +513,6 @@ struct Server::Impl {
         if (parts.empty()) {
           parts.push_back(job->request);
           parts.back().model_toml.clear();
-          parts.back().measured.clear();
         }
         {
           std::lock_guard<std::mutex> lk(mu_);
@@ -552,7 +550,6 @@ struct Server::Impl {
     try {
       jobs::JobRequest part = job->parts[index];  // parts[] is not resized while the job is held
       part.model_toml = job->request.model_toml;
-      part.measured = job->request.measured;
       r = jobs::RunJobDocument(part, &cache, job->stop.get_token());  // never throws; the catch is a second guard
     } catch (const std::exception& e) {
       r = Internal(std::string("unexpected exception: ") + e.what());

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
@@ -10,49 +12,36 @@ namespace {
 
 using nlohmann::json;
 
-// The list a kind is split along: frf per frequency band, murs per speed, or
-// per frequency band when it has one speed. Either way the chunks' points,
-// concatenated, are the whole job's points in order (speed-major).
-using Axis = std::vector<double> JobRequest::*;
-
-Axis SplitAxis(const JobRequest& r) {
-  switch (r.kind) {
-    case JobKind::kFrf: return &JobRequest::frequencies_hz;
-    case JobKind::kMurs: return r.speeds_m_s.size() > 1 ? &JobRequest::speeds_m_s : &JobRequest::frequencies_hz;
-    default: return nullptr;
-  }
-}
-
 // The whole job's lowest speed and highest frequency, unless an outer split
 // (client across servers) already pinned them. Non-finite or non-positive
-// values are skipped: the chunk's own list check reports them.
+// values are skipped: the chunk's own checks report them.
 void PinEnvelope(JobRequest* r) {
-  if (r->envelope_min_speed_m_s == 0.0) {
-    double u = 0.0;
-    for (double v : r->speeds_m_s)
-      if (std::isfinite(v) && v > 0.0 && (u == 0.0 || v < u)) u = v;
-    r->envelope_min_speed_m_s = u;
+  double u = 0.0, f = 0.0;
+  auto speed = [&](double v) {
+    if (std::isfinite(v) && v > 0.0 && (u == 0.0 || v < u)) u = v;
+  };
+  auto frequency = [&](double v) {
+    if (std::isfinite(v) && v > f) f = v;
+  };
+  for (double v : r->speeds_m_s) speed(v);
+  for (double v : r->frequencies_hz) frequency(v);
+  for (const MeasuredPoint& p : r->measured) {
+    speed(p.speed_m_s);
+    frequency(p.frequency_hz);
   }
-  if (r->envelope_max_frequency_hz == 0.0) {
-    double f = 0.0;
-    for (double v : r->frequencies_hz)
-      if (std::isfinite(v) && v > f) f = v;
-    r->envelope_max_frequency_hz = f;
-  }
+  if (r->envelope_min_speed_m_s == 0.0) r->envelope_min_speed_m_s = u;
+  if (r->envelope_max_frequency_hz == 0.0) r->envelope_max_frequency_hz = f;
 }
 
-}  // namespace
-
-bool IsSplittable(JobKind kind) { return kind == JobKind::kFrf || kind == JobKind::kMurs; }
-
-std::vector<JobRequest> SplitJob(const JobRequest& request, int max_chunks) {
-  const Axis axis = SplitAxis(request);
-  if (!axis || max_chunks <= 1 || (request.*axis).size() < 2) return {request};
-  // Parts are copies of `skeleton`, which lacks the split list, so a 10^6-point
-  // sweep is not copied once per chunk.
+// Contiguous, as even as possible chunks of the list `axis`. Parts are copies
+// of a skeleton without that list, so a 10^6-point sweep is not copied once
+// per chunk.
+template <typename T>
+std::vector<JobRequest> SplitAlong(const JobRequest& request, std::vector<T> JobRequest::*axis, int max_chunks) {
+  if (max_chunks <= 1 || (request.*axis).size() < 2) return {request};
   JobRequest skeleton = request;
   PinEnvelope(&skeleton);
-  const std::vector<double> points = std::move(skeleton.*axis);
+  const std::vector<T> points = std::move(skeleton.*axis);
   (skeleton.*axis).clear();
   const std::size_t n = points.size();
   const std::size_t chunks = std::min<std::size_t>(static_cast<std::size_t>(max_chunks), n);
@@ -67,6 +56,70 @@ std::vector<JobRequest> SplitJob(const JobRequest& request, int max_chunks) {
     begin = end;
   }
   return out;
+}
+
+// A number of a result document, with null (an infinite bound) as +inf.
+double Number(const json& v) {
+  return v.is_number() ? v.get<double>() : std::numeric_limits<double>::infinity();
+}
+
+// muval: the points in order; the minima and the alphas derived from them are
+// the ones of the chunk holding the minimum (the first such chunk, as the
+// whole job keeps the first point attaining it), so no value is recomputed.
+Status MergeMuval(json& merged, json& part, std::size_t c, std::size_t offset) {
+  if (Number(part["min_mu_val"]) < Number(merged["min_mu_val"])) {
+    merged["min_mu_val"] = part["min_mu_val"];
+    merged["alpha_required"] = part["alpha_required"];
+    if (part.contains("critical_point") && part["critical_point"].is_number_integer())
+      merged["critical_point"] = part["critical_point"].get<std::int64_t>() + static_cast<std::int64_t>(offset);
+  }
+  if (Number(part["min_mu_val_upper"]) < Number(merged["min_mu_val_upper"])) {
+    merged["min_mu_val_upper"] = part["min_mu_val_upper"];
+    merged["alpha_required_lower_bound"] = part["alpha_required_lower_bound"];
+  }
+  if (!merged["points"].is_array() || !part["points"].is_array())
+    return InvalidArgument("MergeResults: chunk " + std::to_string(c) + " has no point list");
+  for (json& p : part["points"]) merged["points"].push_back(std::move(p));
+  return Status::Ok();
+}
+
+}  // namespace
+
+bool IsSplittable(JobKind kind) {
+  return kind == JobKind::kFrf || kind == JobKind::kMurs || kind == JobKind::kMuval;
+}
+
+std::size_t SweepPoints(const JobRequest& r) {
+  switch (r.kind) {
+    case JobKind::kFrf: return r.frequencies_hz.size();
+    case JobKind::kMurs: return r.speeds_m_s.size() * std::max<std::size_t>(r.frequencies_hz.size(), 1);
+    case JobKind::kMuval: return r.measured.size();
+    default: return 1;
+  }
+}
+
+std::vector<JobRequest> SplitJob(const JobRequest& request, int max_chunks) {
+  switch (request.kind) {
+    case JobKind::kFrf: return SplitAlong(request, &JobRequest::frequencies_hz, max_chunks);
+    case JobKind::kMurs:
+      // Per speed, or per frequency band when it has one speed: either way the
+      // chunks' points, concatenated, are the whole job's (speed-major).
+      return SplitAlong(request, request.speeds_m_s.size() > 1 ? &JobRequest::speeds_m_s : &JobRequest::frequencies_hz,
+                        max_chunks);
+    case JobKind::kMuval: {
+      // Per measured point, of the selected sensors only (the whole job skips
+      // the others, so a chunk without a selected point would fail alone).
+      if (request.sensors.empty()) return SplitAlong(request, &JobRequest::measured, max_chunks);
+      JobRequest selected = request;
+      selected.measured.clear();
+      for (const MeasuredPoint& p : request.measured)
+        if (std::find(request.sensors.begin(), request.sensors.end(), p.sensor) != request.sensors.end())
+          selected.measured.push_back(p);
+      if (selected.measured.empty()) return {request};
+      return SplitAlong(selected, &JobRequest::measured, max_chunks);
+    }
+    default: return {request};
+  }
 }
 
 StatusOr<nlohmann::json> MergeResultDocuments(const JobRequest& request, std::vector<nlohmann::json> chunks) {
@@ -101,6 +154,8 @@ StatusOr<nlohmann::json> MergeResultDocuments(const JobRequest& request, std::ve
         AEROMU_RETURN_IF_ERROR(append(merged["sensors"][s]["points"], part["sensors"][s]["points"], c));
     } else if (request.kind == JobKind::kMurs) {
       AEROMU_RETURN_IF_ERROR(append(merged["points"], part["points"], c));
+    } else if (request.kind == JobKind::kMuval) {
+      AEROMU_RETURN_IF_ERROR(MergeMuval(merged, part, c, merged["points"].size()));
     }
   }
   return std::move(merged);

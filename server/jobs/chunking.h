@@ -13,9 +13,13 @@
 namespace aeromu::jobs {
 
 /// True for kinds whose points are independent: frf (per frequency), murs (per
-/// speed). modes, flutter (p-k tracking needs the whole speed sweep), muval and
-/// robust run as one chunk.
+/// speed or frequency band), muval (per measured point). modes, flutter (p-k
+/// tracking needs the whole speed sweep) and robust run as one chunk.
 bool IsSplittable(JobKind kind);
+
+/// The points a job computes (frequencies, speeds x frequencies, measured
+/// points; 1 for the others): what chunk sizes and progress count.
+std::size_t SweepPoints(const JobRequest& request);
 
 /// At most `max_chunks` sub-requests covering the request's points in order,
 /// contiguous and as even as possible; one chunk (the request itself) when the

@@ -142,7 +142,8 @@ StatusOr<json> RunMuval(const JobRequest& r, aero::AeroTableCache* cache, std::s
     min_u = std::min(min_u, p.speed_m_s);
     max_f = std::max(max_f, p.frequency_hz);
   }
-  AEROMU_ASSIGN_OR_RETURN(const RobustSetup s, SetUp(r, cache, min_u, 2.0 * std::numbers::pi * max_f));
+  AEROMU_ASSIGN_OR_RETURN(const TableEnvelope env, Envelope(r, min_u, max_f));
+  AEROMU_ASSIGN_OR_RETURN(const RobustSetup s, SetUp(r, cache, env.min_speed_m_s, env.max_omega_rad_s));
   std::vector<robust::MeasuredFrf> data;
   for (std::size_t i = 0; i < r.measured.size(); ++i) {
     const MeasuredPoint& p = r.measured[i];

@@ -109,8 +109,14 @@ TEST(ServerProcess, FrfThroughServerIsBitIdenticalToRunJob) {
   EXPECT_EQ(doc["provenance"]["theory"], "strip");
   EXPECT_GT(doc["provenance"]["table"]["k_points"].get<int>(), 1);
 
-  // It ran as several chunks, with progress up to done == total.
-  const auto& progress = f.client->Progress(req.header.job_id);
+  // It ran as several chunks, with progress up to done == total. Progress and
+  // result are different topics (no order between them): wait, bounded, for
+  // the last progress sample.
+  const auto until = Clock::now() + 5s;
+  while (Clock::now() < until && (f.client->Progress(req.header.job_id).empty() ||
+                                  f.client->Progress(req.header.job_id).back().message != "done"))
+    std::this_thread::sleep_for(10ms);
+  const auto progress = f.client->Progress(req.header.job_id);
   ASSERT_FALSE(progress.empty());
   EXPECT_GT(progress.back().total, 1u);
   EXPECT_EQ(progress.back().done, progress.back().total);

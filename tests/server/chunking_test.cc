@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/io/measured_frf.h"
 #include "core/io/model_file.h"
 #include "server/jobs/run_job.h"
 
@@ -104,6 +105,34 @@ TEST(Chunking, MursSplitPerSpeedAndPerFrequencyBandIsBitIdentical) {
   ASSERT_EQ(SplitJob(r, 2).size(), 2u);
   EXPECT_EQ(SplitJob(r, 2)[0].frequencies_hz.size(), 3u);
   EXPECT_EQ(RunAndMerge(r, 2, &cache), one.json);
+}
+
+TEST(Chunking, MuvalSplitPerMeasuredPointIsBitIdentical) {
+  // The bundled synthetic data (4 sensors x 45 points, 15 and 17 m/s): the
+  // merged minima, alphas and critical point are the whole job's.
+  JobRequest r = Kth(JobKind::kMuval);
+  r.alpha = 0.13;
+  auto csv = io::ReadTextFile(std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing-synthetic-frf.csv");
+  ASSERT_TRUE(csv.ok());
+  auto rows = io::ParseMeasuredFrf(*csv);
+  ASSERT_TRUE(rows.ok()) << rows.status();
+  for (const auto& row : *rows) r.measured.push_back({row.speed_m_s, row.frequency_hz, row.sensor, row.re, row.im});
+  aero::AeroTableCache cache;
+  const JobResult whole = RunJob(r, &cache);
+  ASSERT_TRUE(whole.status.ok()) << whole.status;
+  const nlohmann::json doc = nlohmann::json::parse(whole.json);
+  ASSERT_TRUE(doc.contains("critical_point"));
+  const int critical = doc["critical_point"].get<int>();
+  EXPECT_GT(critical, 30) << "the minimum should lie beyond the first of 6 chunks for the test to bite";
+  EXPECT_EQ(RunAndMerge(r, 6, &cache), whole.json);
+  // Selected sensors: only their points are split (a chunk of y1 rows alone
+  // would otherwise fail with "no measured point for the selected sensors").
+  r.sensors = {"y3"};
+  const JobResult y3 = RunJob(r, &cache);
+  ASSERT_TRUE(y3.status.ok()) << y3.status;
+  for (const JobRequest& p : SplitJob(r, 4))
+    for (const MeasuredPoint& m : p.measured) EXPECT_EQ(m.sensor, "y3");
+  EXPECT_EQ(RunAndMerge(r, 4, &cache), y3.json);
 }
 
 TEST(Chunking, EnvelopeMustCoverTheRequestsPoints) {
