@@ -1,11 +1,30 @@
 #include "server/convert.h"
 
+#include <charconv>
 #include <cmath>
 
 namespace aeromu::service {
 namespace {
 
 std::string EnumValue(int v) { return std::to_string(v); }
+
+// Shortest exact text of a double ("-1", "1e-300", "nan"); std::to_string
+// would print a tiny negative as "-0.000000".
+std::string DoubleText(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+// An envelope bound: 0 = not given, otherwise a finite positive value.
+Status CheckEnvelope(const char* field, double v) {
+  if (std::isfinite(v) && v >= 0.0) return Status::Ok();
+  return InvalidArgument(std::string("JobRequest.") + field + " = " + DoubleText(v) +
+                         ": must be finite and >= 0 (0 = not given)");
+}
+
+// The job layer's name for a model without one (the wire's empty model_source).
+constexpr const char* kDefaultModelSource = "model_document";
 
 }  // namespace
 
@@ -53,23 +72,50 @@ StatusOr<wire::Theory> ToWireTheory(const std::optional<std::string>& theory) {
 }
 
 StatusOr<std::string> ToJobStructure(wire::UncertaintyStructure structure) {
+  const char* reserved = nullptr;
   switch (structure) {
     case wire::UncertaintyStructure::kDefault: return std::string();
-    case wire::UncertaintyStructure::kRepeatedComplex: return std::string("repeated-complex");
-    case wire::UncertaintyStructure::kRepeatedReal: return std::string("repeated-real");
-    case wire::UncertaintyStructure::kFullComplex: return std::string("full-complex");
+    case wire::UncertaintyStructure::kPerCoefficient: return std::string("per-coefficient");
+    case wire::UncertaintyStructure::kModalParticipation: return std::string("modal-participation");
+    // Reserved IDL literals that no client ever sent and the job layer has no
+    // counterpart for: refused, never mapped to some other structure.
+    case wire::UncertaintyStructure::kReservedRepeatedComplex: reserved = "STRUCTURE_REPEATED_COMPLEX"; break;
+    case wire::UncertaintyStructure::kReservedRepeatedReal: reserved = "STRUCTURE_REPEATED_REAL"; break;
+    case wire::UncertaintyStructure::kReservedFullComplex: reserved = "STRUCTURE_FULL_COMPLEX"; break;
   }
+  if (reserved != nullptr)
+    return InvalidArgument("JobRequest.uncertainty.structure: " + std::string(reserved) + " (" +
+                           EnumValue(static_cast<int>(structure)) +
+                           ") is reserved and not supported; use STRUCTURE_DEFAULT, STRUCTURE_PER_COEFFICIENT "
+                           "or STRUCTURE_MODAL_PARTICIPATION");
   return InvalidArgument("JobRequest.uncertainty.structure: unknown value " +
                          EnumValue(static_cast<int>(structure)));
 }
 
 StatusOr<wire::UncertaintyStructure> ToWireStructure(const std::string& structure) {
   if (structure.empty()) return wire::UncertaintyStructure::kDefault;
-  if (structure == "repeated-complex") return wire::UncertaintyStructure::kRepeatedComplex;
-  if (structure == "repeated-real") return wire::UncertaintyStructure::kRepeatedReal;
-  if (structure == "full-complex") return wire::UncertaintyStructure::kFullComplex;
+  if (structure == "per-coefficient") return wire::UncertaintyStructure::kPerCoefficient;
+  if (structure == "modal-participation") return wire::UncertaintyStructure::kModalParticipation;
   return InvalidArgument("JobRequest.uncertainty.structure: \"" + BoundedText(structure, 64) +
-                         "\" is not \"repeated-complex\", \"repeated-real\" or \"full-complex\"");
+                         "\" is not \"per-coefficient\" or \"modal-participation\"");
+}
+
+StatusOr<std::string> ToJobRealisation(wire::LftRealisation realisation) {
+  switch (realisation) {
+    case wire::LftRealisation::kDefault: return std::string();
+    case wire::LftRealisation::kMinimal: return std::string("minimal");
+    case wire::LftRealisation::kPaper: return std::string("paper");
+  }
+  return InvalidArgument("JobRequest.uncertainty.realisation: unknown value " +
+                         EnumValue(static_cast<int>(realisation)));
+}
+
+StatusOr<wire::LftRealisation> ToWireRealisation(const std::string& realisation) {
+  if (realisation.empty()) return wire::LftRealisation::kDefault;
+  if (realisation == "minimal") return wire::LftRealisation::kMinimal;
+  if (realisation == "paper") return wire::LftRealisation::kPaper;
+  return InvalidArgument("JobRequest.uncertainty.realisation: \"" + BoundedText(realisation, 64) +
+                         "\" is not \"minimal\" or \"paper\"");
 }
 
 std::string BoundedText(const std::string& text, size_t max_bytes) {
@@ -90,7 +136,8 @@ StatusOr<jobs::JobRequest> ToJobRequest(const wire::JobRequestValue& w) {
   jobs::JobRequest r;
   AEROMU_ASSIGN_OR_RETURN(r.kind, ToJobKind(w.kind));
   r.model_toml = w.model_document;
-  r.model_source = "model_document";
+  r.model_source = w.model_source.empty() ? std::string(kDefaultModelSource)
+                                           : BoundedText(w.model_source, wire::kMaxSourceLength);
   r.model_hash = w.model_hash;
   AEROMU_ASSIGN_OR_RETURN(r.theory, ToJobTheory(w.theory));
   r.speeds_m_s = w.speeds_m_s;
@@ -102,6 +149,11 @@ StatusOr<jobs::JobRequest> ToJobRequest(const wire::JobRequestValue& w) {
   if (w.uncertainty.alpha > 0.0) r.alpha = w.uncertainty.alpha;
   r.uncertain_coefficients = w.uncertainty.coefficients;
   AEROMU_ASSIGN_OR_RETURN(r.uncertainty_structure, ToJobStructure(w.uncertainty.structure));
+  AEROMU_ASSIGN_OR_RETURN(r.lft_realisation, ToJobRealisation(w.uncertainty.realisation));
+  AEROMU_RETURN_IF_ERROR(CheckEnvelope("envelope_min_speed_m_s", w.envelope_min_speed_m_s));
+  AEROMU_RETURN_IF_ERROR(CheckEnvelope("envelope_max_frequency_hz", w.envelope_max_frequency_hz));
+  r.envelope_min_speed_m_s = w.envelope_min_speed_m_s;
+  r.envelope_max_frequency_hz = w.envelope_max_frequency_hz;
   r.measured.reserve(w.measured.size());
   for (const wire::MeasuredPointValue& m : w.measured)
     r.measured.push_back(jobs::MeasuredPoint{m.speed_m_s, m.frequency_hz, m.sensor, m.re, m.im});
@@ -125,6 +177,13 @@ StatusOr<wire::JobRequestValue> ToWireRequest(const jobs::JobRequest& r,
   if (!std::isfinite(r.alpha) || r.alpha < 0.0)
     return InvalidArgument("JobRequest.alpha = " + std::to_string(r.alpha) + ": must be finite and >= 0");
   w.uncertainty.alpha = r.alpha;
+  AEROMU_ASSIGN_OR_RETURN(w.uncertainty.realisation, ToWireRealisation(r.lft_realisation));
+  AEROMU_RETURN_IF_ERROR(CheckEnvelope("envelope_min_speed_m_s", r.envelope_min_speed_m_s));
+  AEROMU_RETURN_IF_ERROR(CheckEnvelope("envelope_max_frequency_hz", r.envelope_max_frequency_hz));
+  w.envelope_min_speed_m_s = r.envelope_min_speed_m_s;
+  w.envelope_max_frequency_hz = r.envelope_max_frequency_hz;
+  // A name for error messages only: a long path is cut rather than refused.
+  w.model_source = BoundedText(r.model_source, wire::kMaxSourceLength);
   w.measured.reserve(r.measured.size());
   for (const jobs::MeasuredPoint& m : r.measured)
     w.measured.push_back(wire::MeasuredPointValue{m.speed_m_s, m.frequency_hz, m.sensor, m.re, m.im});

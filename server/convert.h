@@ -13,12 +13,17 @@
 //   speeds_m_s, frequencies_hz, sensors, measured <-> same
 //   theory THEORY_MODEL_DEFAULT / STRIP / LIFTING_LINE <-> nullopt / "strip" / "lifting-line"
 //   uncertainty.coefficients  <-> uncertain_coefficients
-//   uncertainty.structure DEFAULT / REPEATED_COMPLEX / REPEATED_REAL / FULL_COMPLEX
-//                             <-> "" / "repeated-complex" / "repeated-real" / "full-complex"
+//   uncertainty.structure DEFAULT / PER_COEFFICIENT / MODAL_PARTICIPATION
+//                             <-> uncertainty_structure "" / "per-coefficient" / "modal-participation"
+//                                 (REPEATED_COMPLEX / REPEATED_REAL / FULL_COMPLEX are reserved: kInvalidArgument)
 //   uncertainty.alpha (0 = not given) <-> alpha (0 -> the job default 1.0)
+//   uncertainty.realisation DEFAULT / MINIMAL / PAPER
+//                             <-> lft_realisation "" / "minimal" / "paper"
+//   envelope_min_speed_m_s, envelope_max_frequency_hz (0 = not given) <-> same
+//                                 (both ways: not finite or < 0 -> kInvalidArgument)
+//   model_source              <-> model_source (wire "" -> "model_document"; cut to
+//                                 kMaxSourceLength bytes with BoundedText both ways)
 //   header, chunk             :  not in jobs::JobRequest; passed separately
-//   (jobs) model_source       :  not on the wire; set to "model_document"
-//   (jobs) lft_realisation    :  not on the wire (no IDL field yet); "" = the default
 #pragma once
 
 #include <string>
@@ -30,11 +35,13 @@
 namespace aeromu::service {
 
 /// Wire request -> job request. Fails with kInvalidArgument naming the field
-/// for an enum value without a counterpart or a non-finite / negative alpha.
+/// for an enum value without a counterpart (a reserved structure included) or
+/// a non-finite / negative alpha or envelope.
 StatusOr<jobs::JobRequest> ToJobRequest(const wire::JobRequestValue& request);
 
 /// Job request -> wire request with the given header and chunk info. Fails with
-/// kInvalidArgument naming the field for an unknown theory or structure name.
+/// kInvalidArgument naming the field for an unknown theory, structure or
+/// realisation name, or a non-finite / negative alpha or envelope.
 /// Bounds (4 MiB model, 65536 points, ...) are checked by Writer::Write (ToC).
 StatusOr<wire::JobRequestValue> ToWireRequest(const jobs::JobRequest& request,
                                               const wire::RequestHeaderValue& header,
@@ -60,6 +67,8 @@ StatusOr<std::optional<std::string>> ToJobTheory(wire::Theory theory);
 StatusOr<wire::Theory> ToWireTheory(const std::optional<std::string>& theory);
 StatusOr<std::string> ToJobStructure(wire::UncertaintyStructure structure);
 StatusOr<wire::UncertaintyStructure> ToWireStructure(const std::string& structure);
+StatusOr<std::string> ToJobRealisation(wire::LftRealisation realisation);
+StatusOr<wire::LftRealisation> ToWireRealisation(const std::string& realisation);
 
 /// `text` cut to at most `max_bytes` bytes at a UTF-8 boundary, NULs replaced by '?'.
 std::string BoundedText(const std::string& text, size_t max_bytes);

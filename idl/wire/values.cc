@@ -30,14 +30,34 @@ AEROMU_SAME(aeromu_THEORY_MODEL_DEFAULT, Theory::kModelDefault);
 AEROMU_SAME(aeromu_THEORY_STRIP, Theory::kStrip);
 AEROMU_SAME(aeromu_THEORY_LIFTING_LINE, Theory::kLiftingLine);
 AEROMU_SAME(aeromu_STRUCTURE_DEFAULT, UncertaintyStructure::kDefault);
-AEROMU_SAME(aeromu_STRUCTURE_REPEATED_COMPLEX, UncertaintyStructure::kRepeatedComplex);
-AEROMU_SAME(aeromu_STRUCTURE_REPEATED_REAL, UncertaintyStructure::kRepeatedReal);
-AEROMU_SAME(aeromu_STRUCTURE_FULL_COMPLEX, UncertaintyStructure::kFullComplex);
+AEROMU_SAME(aeromu_STRUCTURE_REPEATED_COMPLEX, UncertaintyStructure::kReservedRepeatedComplex);
+AEROMU_SAME(aeromu_STRUCTURE_REPEATED_REAL, UncertaintyStructure::kReservedRepeatedReal);
+AEROMU_SAME(aeromu_STRUCTURE_FULL_COMPLEX, UncertaintyStructure::kReservedFullComplex);
+AEROMU_SAME(aeromu_STRUCTURE_PER_COEFFICIENT, UncertaintyStructure::kPerCoefficient);
+AEROMU_SAME(aeromu_STRUCTURE_MODAL_PARTICIPATION, UncertaintyStructure::kModalParticipation);
+AEROMU_SAME(aeromu_LFT_DEFAULT, LftRealisation::kDefault);
+AEROMU_SAME(aeromu_LFT_MINIMAL, LftRealisation::kMinimal);
+AEROMU_SAME(aeromu_LFT_PAPER, LftRealisation::kPaper);
 AEROMU_SAME(aeromu_SERVER_STARTING, ServerState::kStarting);
 AEROMU_SAME(aeromu_SERVER_READY, ServerState::kReady);
 AEROMU_SAME(aeromu_SERVER_BUSY, ServerState::kBusy);
 AEROMU_SAME(aeromu_SERVER_DRAINING, ServerState::kDraining);
 AEROMU_SAME(aeromu_SERVER_STOPPING, ServerState::kStopping);
+
+// The last literal of each IDL enum bounds what ToC writes and FromC accepts.
+// Appending a literal to the IDL means updating its line here (and the C++ enum).
+constexpr auto kLastStatus = aeromu_STATUS_INTERNAL;
+constexpr auto kLastKind = aeromu_JOB_MU;
+constexpr auto kLastTheory = aeromu_THEORY_LIFTING_LINE;
+constexpr auto kLastStructure = aeromu_STRUCTURE_MODAL_PARTICIPATION;
+constexpr auto kLastRealisation = aeromu_LFT_PAPER;
+constexpr auto kLastState = aeromu_SERVER_STOPPING;
+AEROMU_SAME(kLastStatus, StatusCode::kInternal);
+AEROMU_SAME(kLastKind, JobKind::kMu);
+AEROMU_SAME(kLastTheory, Theory::kLiftingLine);
+AEROMU_SAME(kLastStructure, UncertaintyStructure::kModalParticipation);
+AEROMU_SAME(kLastRealisation, LftRealisation::kPaper);
+AEROMU_SAME(kLastState, ServerState::kStopping);
 #undef AEROMU_SAME
 
 const char* JobKindName(JobKind kind) {
@@ -128,13 +148,34 @@ StatusOr<std::vector<std::string>> GetNames(std::string_view field, const dds_se
   return names;
 }
 
+Status UnknownEnum(std::string_view field, int64_t v, int64_t max) {
+  return InvalidArgument(std::string(field) + ": unknown value " + std::to_string(v) + " (the IDL enum has 0.." +
+                         std::to_string(max) + ")");
+}
+
+// C enum -> C++ enum. The C field may hold any 32-bit value (a foreign writer,
+// a newer IDL), so it is range-checked instead of cast. It is read as its
+// underlying integer: loading an out-of-range value through the C enum type is
+// undefined behaviour in C++ (UBSan: "not a valid value for type").
 template <typename E, typename C>
-StatusOr<E> GetEnum(std::string_view field, C c_value, C c_max) {
-  const auto v = static_cast<int64_t>(c_value);
-  if (v < 0 || v > static_cast<int64_t>(c_max)) {
-    return InvalidArgument(std::string(field) + ": unknown value " + std::to_string(v));
-  }
+StatusOr<E> GetEnum(std::string_view field, const C& c_field, C c_max) {
+  std::underlying_type_t<C> raw;
+  static_assert(sizeof raw == sizeof c_field);
+  std::memcpy(&raw, &c_field, sizeof raw);
+  const auto v = static_cast<int64_t>(raw);
+  if (v < 0 || v > static_cast<int64_t>(c_max)) return UnknownEnum(field, v, static_cast<int64_t>(c_max));
   return static_cast<E>(v);
+}
+
+// C++ enum -> C enum; a static_cast'ed out-of-range value is refused by name.
+// Left to Cyclone, dds_write would fail without naming the field, and Cyclone
+// 0.10.2 leaks 256 bytes on every write that fails in serialisation (LSan).
+template <typename C, typename E>
+Status PutEnum(std::string_view field, E value, C c_max, C& dst) {
+  const auto v = static_cast<int64_t>(value);
+  if (v < 0 || v > static_cast<int64_t>(c_max)) return UnknownEnum(field, v, static_cast<int64_t>(c_max));
+  dst = static_cast<C>(v);
+  return Status::Ok();
 }
 
 Status PutHeader(std::string_view type, const RequestHeaderValue& v, aeromu_RequestHeader& c) {
@@ -163,7 +204,7 @@ ChunkInfoValue GetChunk(const aeromu_ChunkInfo& c) { return ChunkInfoValue{c.swe
 Status ToC(const JobRequestValue& v, CSample<aeromu_JobRequest>* out) {
   aeromu_JobRequest& c = out->c();
   AEROMU_RETURN_IF_ERROR(PutHeader("JobRequest", v.header, c.header));
-  c.kind = static_cast<aeromu_JobKind>(v.kind);
+  AEROMU_RETURN_IF_ERROR(PutEnum("JobRequest.kind", v.kind, kLastKind, c.kind));
   AEROMU_RETURN_IF_ERROR(
       CheckCount("JobRequest.model_document", v.model_document.size(), kMaxModelBytes, "bytes"));
   Borrow(c.model_document, v.model_document);
@@ -173,11 +214,14 @@ Status ToC(const JobRequestValue& v, CSample<aeromu_JobRequest>* out) {
   AEROMU_RETURN_IF_ERROR(CheckCount("JobRequest.frequencies_hz", v.frequencies_hz.size(), kMaxSweepPoints));
   Borrow(c.frequencies_hz, v.frequencies_hz);
   AEROMU_RETURN_IF_ERROR(PutNames("JobRequest.sensors", v.sensors, kMaxSensors, c.sensors, out));
-  c.theory = static_cast<aeromu_Theory>(v.theory);
+  AEROMU_RETURN_IF_ERROR(PutEnum("JobRequest.theory", v.theory, kLastTheory, c.theory));
   AEROMU_RETURN_IF_ERROR(PutNames("JobRequest.uncertainty.coefficients", v.uncertainty.coefficients,
                                   kMaxCoefficients, c.uncertainty.coefficients, out));
-  c.uncertainty.structure = static_cast<aeromu_UncertaintyStructure>(v.uncertainty.structure);
+  AEROMU_RETURN_IF_ERROR(PutEnum("JobRequest.uncertainty.structure", v.uncertainty.structure, kLastStructure,
+                                 c.uncertainty.structure));
   c.uncertainty.alpha = v.uncertainty.alpha;
+  AEROMU_RETURN_IF_ERROR(PutEnum("JobRequest.uncertainty.realisation", v.uncertainty.realisation, kLastRealisation,
+                                 c.uncertainty.realisation));
   AEROMU_RETURN_IF_ERROR(CheckCount("JobRequest.measured", v.measured.size(), kMaxMeasuredRows, "rows"));
   std::vector<aeromu_MeasuredPoint> rows(v.measured.size());
   for (size_t i = 0; i < v.measured.size(); ++i) {
@@ -193,13 +237,16 @@ Status ToC(const JobRequestValue& v, CSample<aeromu_JobRequest>* out) {
   c.measured._buffer = rows.empty() ? nullptr : out->Keep(std::move(rows));
   c.measured._release = false;
   PutChunk(v.chunk, c.chunk);
+  c.envelope_min_speed_m_s = v.envelope_min_speed_m_s;
+  c.envelope_max_frequency_hz = v.envelope_max_frequency_hz;
+  AEROMU_RETURN_IF_ERROR(PutString("JobRequest.model_source", v.model_source, c.model_source));
   return Status::Ok();
 }
 
 StatusOr<JobRequestValue> FromC(const aeromu_JobRequest& c) {
   JobRequestValue v;
   v.header = GetHeader(c.header);
-  AEROMU_ASSIGN_OR_RETURN(v.kind, (GetEnum<JobKind>("JobRequest.kind", c.kind, aeromu_JOB_MU)));
+  AEROMU_ASSIGN_OR_RETURN(v.kind, (GetEnum<JobKind>("JobRequest.kind", c.kind, kLastKind)));
   AEROMU_RETURN_IF_ERROR(
       CheckCount("JobRequest.model_document", c.model_document._length, kMaxModelBytes, "bytes"));
   if (c.model_document._length > 0 && c.model_document._buffer != nullptr) {
@@ -211,14 +258,17 @@ StatusOr<JobRequestValue> FromC(const aeromu_JobRequest& c) {
   AEROMU_RETURN_IF_ERROR(CheckCount("JobRequest.frequencies_hz", c.frequencies_hz._length, kMaxSweepPoints));
   v.frequencies_hz = CopySeq(c.frequencies_hz._buffer, c.frequencies_hz._length);
   AEROMU_ASSIGN_OR_RETURN(v.sensors, GetNames("JobRequest.sensors", c.sensors, kMaxSensors));
-  AEROMU_ASSIGN_OR_RETURN(v.theory, (GetEnum<Theory>("JobRequest.theory", c.theory, aeromu_THEORY_LIFTING_LINE)));
+  AEROMU_ASSIGN_OR_RETURN(v.theory, (GetEnum<Theory>("JobRequest.theory", c.theory, kLastTheory)));
   AEROMU_ASSIGN_OR_RETURN(v.uncertainty.coefficients,
                           GetNames("JobRequest.uncertainty.coefficients", c.uncertainty.coefficients,
                                    kMaxCoefficients));
   AEROMU_ASSIGN_OR_RETURN(v.uncertainty.structure,
                           (GetEnum<UncertaintyStructure>("JobRequest.uncertainty.structure",
-                                                         c.uncertainty.structure, aeromu_STRUCTURE_FULL_COMPLEX)));
+                                                         c.uncertainty.structure, kLastStructure)));
   v.uncertainty.alpha = c.uncertainty.alpha;
+  AEROMU_ASSIGN_OR_RETURN(v.uncertainty.realisation,
+                          (GetEnum<LftRealisation>("JobRequest.uncertainty.realisation", c.uncertainty.realisation,
+                                                   kLastRealisation)));
   AEROMU_RETURN_IF_ERROR(CheckCount("JobRequest.measured", c.measured._length, kMaxMeasuredRows, "rows"));
   v.measured.reserve(c.measured._length);
   for (uint32_t i = 0; i < c.measured._length && c.measured._buffer != nullptr; ++i) {
@@ -226,6 +276,9 @@ StatusOr<JobRequestValue> FromC(const aeromu_JobRequest& c) {
     v.measured.push_back(MeasuredPointValue{m.speed_m_s, m.frequency_hz, GetString(m.sensor), m.re, m.im});
   }
   v.chunk = GetChunk(c.chunk);
+  v.envelope_min_speed_m_s = c.envelope_min_speed_m_s;
+  v.envelope_max_frequency_hz = c.envelope_max_frequency_hz;
+  v.model_source = GetString(c.model_source);
   return v;
 }
 
@@ -258,7 +311,7 @@ Status ToC(const JobResultValue& v, CSample<aeromu_JobResult>* out) {
   AEROMU_RETURN_IF_ERROR(PutHeader("JobResult", v.header, c.header));
   AEROMU_RETURN_IF_ERROR(PutString("JobResult.server_id", v.server_id, c.server_id));
   PutChunk(v.chunk, c.chunk);
-  c.status = static_cast<aeromu_StatusCode>(v.status);
+  AEROMU_RETURN_IF_ERROR(PutEnum("JobResult.status", v.status, kLastStatus, c.status));
   AEROMU_RETURN_IF_ERROR(PutString("JobResult.message", v.message, c.message));
   AEROMU_RETURN_IF_ERROR(CheckCount("JobResult.result_json", v.result_json.size(), kMaxResultJsonBytes, "bytes"));
   Borrow(c.result_json, v.result_json);
@@ -288,7 +341,7 @@ StatusOr<JobResultValue> FromC(const aeromu_JobResult& c) {
   v.header = GetHeader(c.header);
   v.server_id = GetString(c.server_id);
   v.chunk = GetChunk(c.chunk);
-  AEROMU_ASSIGN_OR_RETURN(v.status, (GetEnum<StatusCode>("JobResult.status", c.status, aeromu_STATUS_INTERNAL)));
+  AEROMU_ASSIGN_OR_RETURN(v.status, (GetEnum<StatusCode>("JobResult.status", c.status, kLastStatus)));
   v.message = GetString(c.message);
   AEROMU_RETURN_IF_ERROR(CheckCount("JobResult.result_json", c.result_json._length, kMaxResultJsonBytes, "bytes"));
   if (c.result_json._length > 0 && c.result_json._buffer != nullptr) {
@@ -311,7 +364,7 @@ Status ToC(const ServerStatusValue& v, CSample<aeromu_ServerStatus>* out) {
   aeromu_ServerStatus& c = out->c();
   AEROMU_RETURN_IF_ERROR(PutString("ServerStatus.server_id", v.server_id, c.server_id));
   AEROMU_RETURN_IF_ERROR(PutString("ServerStatus.version", v.version, c.version));
-  c.state = static_cast<aeromu_ServerState>(v.state);
+  AEROMU_RETURN_IF_ERROR(PutEnum("ServerStatus.state", v.state, kLastState, c.state));
   c.threads = v.threads;
   c.queue_length = v.queue_length;
   c.queue_capacity = v.queue_capacity;
@@ -325,7 +378,7 @@ StatusOr<ServerStatusValue> FromC(const aeromu_ServerStatus& c) {
   ServerStatusValue v;
   v.server_id = GetString(c.server_id);
   v.version = GetString(c.version);
-  AEROMU_ASSIGN_OR_RETURN(v.state, (GetEnum<ServerState>("ServerStatus.state", c.state, aeromu_SERVER_STOPPING)));
+  AEROMU_ASSIGN_OR_RETURN(v.state, (GetEnum<ServerState>("ServerStatus.state", c.state, kLastState)));
   v.threads = c.threads;
   v.queue_length = c.queue_length;
   v.queue_capacity = c.queue_capacity;

@@ -34,6 +34,7 @@ inline constexpr size_t kMaxMeasuredRows = aeromu_MAX_MEASURED_ROWS;
 inline constexpr size_t kMaxResultJsonBytes = aeromu_MAX_RESULT_JSON_BYTES;
 inline constexpr size_t kMaxResultArrays = aeromu_MAX_RESULT_ARRAYS;
 inline constexpr size_t kMaxArrayDoubles = aeromu_MAX_ARRAY_DOUBLES;
+inline constexpr size_t kMaxSourceLength = aeromu_MAX_SOURCE_LENGTH;
 
 // ---- topic names -------------------------------------------------------------
 inline constexpr const char* kJobRequestTopic = "aeromu/job/request";
@@ -44,7 +45,17 @@ inline constexpr const char* kServerStatusTopic = "aeromu/server/status";
 // ---- enums (same order and values as the IDL) ---------------------------------
 enum class JobKind { kModes, kFrf, kFlutter, kMuval, kMurs, kRobust, kMu };
 enum class Theory { kModelDefault, kStrip, kLiftingLine };
-enum class UncertaintyStructure { kDefault, kRepeatedComplex, kRepeatedReal, kFullComplex };
+// kReserved*: IDL literals that no client ever produced; they stay in the enum
+// because an @appendable enum keeps its literals, and servers refuse them.
+enum class UncertaintyStructure {
+  kDefault,
+  kReservedRepeatedComplex,
+  kReservedRepeatedReal,
+  kReservedFullComplex,
+  kPerCoefficient,
+  kModalParticipation
+};
+enum class LftRealisation { kDefault, kMinimal, kPaper };
 enum class ServerState { kStarting, kReady, kBusy, kDraining, kStopping };
 
 const char* JobKindName(JobKind kind);  // "modes", "frf", ... as the CLI subcommands
@@ -70,6 +81,7 @@ struct UncertaintySettingsValue {
   std::vector<std::string> coefficients;  ///< Empty = paper default; {"all"} = all.
   UncertaintyStructure structure = UncertaintyStructure::kDefault;
   double alpha = 0.0;  ///< Uncertainty scale; 0 = not given.
+  LftRealisation realisation = LftRealisation::kDefault;
   friend bool operator==(const UncertaintySettingsValue&, const UncertaintySettingsValue&) = default;
 };
 
@@ -102,6 +114,11 @@ struct JobRequestValue {
   UncertaintySettingsValue uncertainty;
   std::vector<MeasuredPointValue> measured;
   ChunkInfoValue chunk;
+  /// Sweep envelope the aerodynamic table is sized for; 0 = not given. Every
+  /// chunk of a split sweep carries the whole sweep's, so all build one table.
+  double envelope_min_speed_m_s = 0.0;
+  double envelope_max_frequency_hz = 0.0;
+  std::string model_source;  ///< Model file name for error messages, <= kMaxSourceLength; "" = not given.
   friend bool operator==(const JobRequestValue&, const JobRequestValue&) = default;
 };
 
@@ -172,8 +189,10 @@ class CSample {
 
 /// Value → C. Fails with kInvalidArgument naming the field
 /// ("JobRequest.model_document: 4194305 bytes exceeds the limit of 4194304")
-/// if a string or sequence exceeds its IDL bound or a string holds a NUL byte
-/// (it would be cut in a bounded C string). The result borrows from `value`.
+/// if a string or sequence exceeds its IDL bound, a string holds a NUL byte
+/// (it would be cut in a bounded C string) or an enum holds a value outside
+/// its IDL literals. The result borrows from `value`. On failure `out` may be
+/// partly filled; it still owns (and frees) everything it holds.
 Status ToC(const JobRequestValue& value, CSample<aeromu_JobRequest>* out);
 Status ToC(const JobProgressValue& value, CSample<aeromu_JobProgress>* out);
 Status ToC(const JobResultValue& value, CSample<aeromu_JobResult>* out);

@@ -40,6 +40,7 @@ void ExpectSame(const JobRequestValue& a, const JobRequestValue& b) {
   EXPECT_EQ(a.uncertainty.coefficients, b.uncertainty.coefficients);
   EXPECT_EQ(a.uncertainty.structure, b.uncertainty.structure);
   EXPECT_TRUE(SameBits(a.uncertainty.alpha, b.uncertainty.alpha));
+  EXPECT_EQ(a.uncertainty.realisation, b.uncertainty.realisation);
   ASSERT_EQ(a.measured.size(), b.measured.size());
   for (size_t i = 0; i < a.measured.size(); ++i) {
     EXPECT_TRUE(SameBits(a.measured[i].speed_m_s, b.measured[i].speed_m_s));
@@ -49,6 +50,9 @@ void ExpectSame(const JobRequestValue& a, const JobRequestValue& b) {
     EXPECT_TRUE(SameBits(a.measured[i].im, b.measured[i].im)) << i;
   }
   EXPECT_EQ(a.chunk, b.chunk);
+  EXPECT_TRUE(SameBits(a.envelope_min_speed_m_s, b.envelope_min_speed_m_s));
+  EXPECT_TRUE(SameBits(a.envelope_max_frequency_hz, b.envelope_max_frequency_hz));
+  EXPECT_EQ(a.model_source, b.model_source);
 }
 
 void ExpectSame(const JobResultValue& a, const JobResultValue& b) {
@@ -65,6 +69,14 @@ void ExpectSame(const JobResultValue& a, const JobResultValue& b) {
     EXPECT_EQ(a.arrays[i].cols, b.arrays[i].cols);
     EXPECT_TRUE(SameBits(a.arrays[i].data, b.arrays[i].data)) << i;
   }
+}
+
+// Stores `raw` in a C enum field as a foreign writer would: a static_cast to a
+// value outside the enum's range is undefined in C++, a byte copy is not.
+template <typename C>
+void SetRaw(C& field, uint32_t raw) {
+  static_assert(sizeof field == sizeof raw);
+  std::memcpy(&field, &raw, sizeof raw);
 }
 
 template <typename V>
@@ -88,9 +100,12 @@ JobRequestValue TypicalRequest() {
   v.frequencies_hz = {1.0, PayloadNan(), 20.0};
   v.sensors = {"y1", "y2", ""};
   v.theory = Theory::kLiftingLine;
-  v.uncertainty = {{"Q_11_c1", "all"}, UncertaintyStructure::kRepeatedReal, 0.13};
+  v.uncertainty = {{"Q_11_c1", "all"}, UncertaintyStructure::kModalParticipation, 0.13, LftRealisation::kPaper};
   v.measured = {{15.0, 1.0, "y1", 1.23e-3, -4.5e-4}, {15.0, 1.05, "y2", PayloadNan(), kQuietNan}};
   v.chunk = {40, 2, 5};
+  v.envelope_min_speed_m_s = 12.5;
+  v.envelope_max_frequency_hz = PayloadNan();  // the wire layer carries any bits; server/convert checks them
+  v.model_source = "models/goland wing ünï.toml";
   return v;
 }
 
@@ -121,11 +136,30 @@ TEST(WireValues, JobRequestMaxSizeRoundTrip) {
   }
   v.sensors.assign(kMaxSensors, std::string(kMaxNameLength, 'y'));
   v.uncertainty.coefficients.assign(kMaxCoefficients, std::string(kMaxNameLength, 'q'));
-  v.uncertainty.structure = UncertaintyStructure::kFullComplex;
+  v.uncertainty.structure = UncertaintyStructure::kModalParticipation;
   v.uncertainty.alpha = kQuietNan;
+  v.uncertainty.realisation = LftRealisation::kPaper;
   v.measured.assign(kMaxMeasuredRows, MeasuredPointValue{1.0, 2.0, std::string(kMaxNameLength, 'z'), 3.0, PayloadNan()});
   v.chunk = {UINT64_MAX, UINT32_MAX, UINT32_MAX};
+  v.envelope_min_speed_m_s = std::numeric_limits<double>::max();
+  v.envelope_max_frequency_hz = -0.0;
+  v.model_source.assign(kMaxSourceLength, 's');
   ExpectSame(v, RoundTrip(v));
+}
+
+TEST(WireValues, EveryStructureAndRealisationRoundTrips) {
+  // Reserved structures travel too: the wire layer carries every IDL literal and
+  // server/convert refuses the reserved ones with a result, not a dropped sample.
+  for (int s = 0; s <= static_cast<int>(UncertaintyStructure::kModalParticipation); ++s) {
+    for (int r = 0; r <= static_cast<int>(LftRealisation::kPaper); ++r) {
+      JobRequestValue v = TypicalRequest();
+      v.uncertainty.structure = static_cast<UncertaintyStructure>(s);
+      v.uncertainty.realisation = static_cast<LftRealisation>(r);
+      const JobRequestValue back = RoundTrip(v);
+      EXPECT_EQ(back.uncertainty.structure, v.uncertainty.structure) << s;
+      EXPECT_EQ(back.uncertainty.realisation, v.uncertainty.realisation) << r;
+    }
+  }
 }
 
 TEST(WireValues, JobProgressRoundTrip) {
@@ -243,6 +277,13 @@ TEST(WireValues, OversizeFieldsAreRejectedByName) {
   }
   {
     JobRequestValue v = TypicalRequest();
+    v.model_source.assign(kMaxSourceLength + 1, 's');
+    ExpectRejected(v, "JobRequest.model_source");
+    v.model_source = std::string("a\0b", 3);
+    ExpectRejected(v, "JobRequest.model_source");
+  }
+  {
+    JobRequestValue v = TypicalRequest();
     v.measured.resize(kMaxMeasuredRows + 1);
     ExpectRejected(v, "JobRequest.measured");
     v.measured.resize(3);
@@ -286,9 +327,10 @@ TEST(WireValues, OversizeFieldsAreRejectedByName) {
 }
 
 TEST(WireValues, FromCRejectsUnknownEnumByName) {
+  const JobRequestValue typical = TypicalRequest();  // the sample borrows from it: keep it alive
   CSample<aeromu_JobRequest> c;
-  ASSERT_TRUE(ToC(TypicalRequest(), &c).ok());
-  c.c().kind = static_cast<aeromu_JobKind>(99);
+  ASSERT_TRUE(ToC(typical, &c).ok());
+  SetRaw(c.c().kind, 99);
   StatusOr<JobRequestValue> v = FromC(c.c());
   ASSERT_FALSE(v.ok());
   EXPECT_EQ(v.status().code(), StatusCode::kInvalidArgument);
@@ -296,8 +338,132 @@ TEST(WireValues, FromCRejectsUnknownEnumByName) {
 
   CSample<aeromu_JobResult> r;
   ASSERT_TRUE(ToC(JobResultValue{}, &r).ok());
-  r.c().status = static_cast<aeromu_StatusCode>(10);
-  EXPECT_NE(FromC(r.c()).status().message().find("JobResult.status"), std::string::npos);
+  SetRaw(r.c().status, 10);
+  EXPECT_NE(FromC(r.c()).status().message().find("JobResult.status: unknown value 10"), std::string::npos);
+}
+
+// Sets one enum field of a valid C sample to `value`; FromC must refuse it naming the field and value.
+template <typename C, typename Set>
+void ExpectFromCRejects(CSample<C>& c, Set set, int64_t value, const std::string& field) {
+  set(c.c(), value);
+  const auto v = FromC(c.c());
+  ASSERT_FALSE(v.ok()) << field << " = " << value;
+  EXPECT_EQ(v.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(v.status().message().find(field + ": unknown value " + std::to_string(value)), std::string::npos)
+      << v.status();
+}
+
+TEST(WireValues, FromCRangeChecksEveryEnum) {
+  // One past the last literal and the largest 32-bit value (-1 as an XCDR2
+  // enum; the C enums are unsigned) are refused; the last literal is accepted.
+  const JobRequestValue typical = TypicalRequest();  // the sample borrows from it: keep it alive
+  CSample<aeromu_JobRequest> req;
+  ASSERT_TRUE(ToC(typical, &req).ok());
+  for (int64_t bad : {int64_t{aeromu_JOB_MU} + 1, int64_t{UINT32_MAX}}) {
+    ExpectFromCRejects(req, [](aeromu_JobRequest& c, int64_t x) { SetRaw(c.kind, static_cast<uint32_t>(x)); }, bad,
+                       "JobRequest.kind");
+  }
+  req.c().kind = aeromu_JOB_MU;
+  for (int64_t bad : {int64_t{aeromu_THEORY_LIFTING_LINE} + 1, int64_t{UINT32_MAX}}) {
+    ExpectFromCRejects(req, [](aeromu_JobRequest& c, int64_t x) { SetRaw(c.theory, static_cast<uint32_t>(x)); }, bad,
+                       "JobRequest.theory");
+  }
+  req.c().theory = aeromu_THEORY_LIFTING_LINE;
+  for (int64_t bad : {int64_t{aeromu_STRUCTURE_MODAL_PARTICIPATION} + 1, int64_t{UINT32_MAX}}) {
+    ExpectFromCRejects(
+        req,
+        [](aeromu_JobRequest& c, int64_t x) { SetRaw(c.uncertainty.structure, static_cast<uint32_t>(x)); },
+        bad, "JobRequest.uncertainty.structure");
+  }
+  req.c().uncertainty.structure = aeromu_STRUCTURE_MODAL_PARTICIPATION;
+  for (int64_t bad : {int64_t{aeromu_LFT_PAPER} + 1, int64_t{UINT32_MAX}}) {
+    ExpectFromCRejects(
+        req, [](aeromu_JobRequest& c, int64_t x) { SetRaw(c.uncertainty.realisation, static_cast<uint32_t>(x)); },
+        bad, "JobRequest.uncertainty.realisation");
+  }
+  req.c().uncertainty.realisation = aeromu_LFT_PAPER;
+  StatusOr<JobRequestValue> last = FromC(req.c());
+  ASSERT_TRUE(last.ok()) << last.status();
+  EXPECT_EQ(last->kind, JobKind::kMu);
+  EXPECT_EQ(last->theory, Theory::kLiftingLine);
+  EXPECT_EQ(last->uncertainty.structure, UncertaintyStructure::kModalParticipation);
+  EXPECT_EQ(last->uncertainty.realisation, LftRealisation::kPaper);
+
+  CSample<aeromu_JobResult> res;
+  ASSERT_TRUE(ToC(JobResultValue{}, &res).ok());
+  for (int64_t bad : {int64_t{aeromu_STATUS_INTERNAL} + 1, int64_t{UINT32_MAX}}) {
+    ExpectFromCRejects(res, [](aeromu_JobResult& c, int64_t x) { SetRaw(c.status, static_cast<uint32_t>(x)); }, bad,
+                       "JobResult.status");
+  }
+  CSample<aeromu_ServerStatus> st;
+  ASSERT_TRUE(ToC(ServerStatusValue{}, &st).ok());
+  for (int64_t bad : {int64_t{aeromu_SERVER_STOPPING} + 1, int64_t{UINT32_MAX}}) {
+    ExpectFromCRejects(st, [](aeromu_ServerStatus& c, int64_t x) { SetRaw(c.state, static_cast<uint32_t>(x)); },
+                       bad, "ServerStatus.state");
+  }
+}
+
+TEST(WireValues, ToCRefusesOutOfRangeEnumsByName) {
+  // A static_cast'ed C++ enum outside the IDL literals is refused with its
+  // field and value, not handed to Cyclone.
+  const auto expect = [](const Status& st, const std::string& what) {
+    EXPECT_EQ(st.code(), StatusCode::kInvalidArgument) << st;
+    EXPECT_EQ(st.message().rfind(what, 0), 0u) << st;
+  };
+  {
+    JobRequestValue v = TypicalRequest();
+    v.kind = static_cast<JobKind>(7);
+    CSample<aeromu_JobRequest> c;
+    expect(ToC(v, &c), "JobRequest.kind: unknown value 7");
+  }
+  {
+    JobRequestValue v = TypicalRequest();
+    v.theory = static_cast<Theory>(-1);
+    CSample<aeromu_JobRequest> c;
+    expect(ToC(v, &c), "JobRequest.theory: unknown value -1");
+  }
+  {
+    JobRequestValue v = TypicalRequest();
+    v.uncertainty.structure = static_cast<UncertaintyStructure>(6);
+    CSample<aeromu_JobRequest> c;
+    expect(ToC(v, &c), "JobRequest.uncertainty.structure: unknown value 6");
+  }
+  {
+    JobRequestValue v = TypicalRequest();
+    v.uncertainty.realisation = static_cast<LftRealisation>(3);
+    CSample<aeromu_JobRequest> c;
+    expect(ToC(v, &c), "JobRequest.uncertainty.realisation: unknown value 3");
+  }
+  {
+    JobResultValue v;
+    v.status = static_cast<StatusCode>(10);
+    CSample<aeromu_JobResult> c;
+    expect(ToC(v, &c), "JobResult.status: unknown value 10");
+  }
+  {
+    ServerStatusValue v;
+    v.state = static_cast<ServerState>(5);
+    CSample<aeromu_ServerStatus> c;
+    expect(ToC(v, &c), "ServerStatus.state: unknown value 5");
+  }
+}
+
+TEST(WireValues, ToCFailingLateFreesWhatItKept) {
+  // ToC fails after sensors and coefficients (and, for i = 0, the measured
+  // rows) are already kept in the sample's storage: the sample still frees
+  // them (the ASan/LSan build reports a leak otherwise).
+  for (int i = 0; i < 3; ++i) {
+    JobRequestValue v = TypicalRequest();
+    v.sensors.assign(kMaxSensors, "y");
+    v.measured.assign(1000, MeasuredPointValue{1.0, 2.0, "y1", 3.0, 4.0});
+    if (i == 0) v.model_source.assign(kMaxSourceLength + 1, 's');
+    if (i == 1) v.measured.back().sensor.assign(kMaxNameLength + 1, 'z');
+    if (i == 2) v.uncertainty.realisation = static_cast<LftRealisation>(99);
+    CSample<aeromu_JobRequest> c;
+    EXPECT_EQ(ToC(v, &c).code(), StatusCode::kInvalidArgument) << i;
+    CSample<aeromu_JobRequest> moved = std::move(c);  // still owned after a move
+    (void)moved;
+  }
 }
 
 TEST(WireValues, ToCBorrowsBulkDataWithoutCopy) {

@@ -18,6 +18,16 @@
 
 #include "idl/wire/wire.h"
 
+// Cyclone 0.10.2 leaks its 256-byte serialisation buffer whenever dds_write
+// fails in serialisation (measured: one leak per failed write, for a sequence
+// beyond its bound and for an out-of-range enum alike). CycloneRejectsSampleBeyondIdlBound
+// does that on purpose; our Writer never can, because ToC refuses such samples
+// first. The suppression names only leaks allocated inside dds_write; libddsc
+// has no frame pointers, so the slow unwinder is needed to see that frame.
+// Both hooks are read only by the ASan/LSan build.
+extern "C" const char* __lsan_default_suppressions() { return "leak:dds_write\n"; }
+extern "C" const char* __asan_default_options() { return "fast_unwind_on_malloc=0"; }
+
 namespace aeromu::wire {
 namespace {
 
@@ -163,9 +173,12 @@ TEST(WireLoopback, RequestPublishedReceivedAndIdentical) {
   req.frequencies_hz = {};
   req.sensors = {"y1", "y2"};
   req.theory = Theory::kStrip;
-  req.uncertainty = {{"all"}, UncertaintyStructure::kRepeatedComplex, 0.13};
+  req.uncertainty = {{"all"}, UncertaintyStructure::kModalParticipation, 0.13, LftRealisation::kPaper};
   req.measured = {{15.0, 1.0, "y1", 1e-3, -4e-4}};
   req.chunk = {1, 0, 1};
+  req.envelope_min_speed_m_s = 7.25;
+  req.envelope_max_frequency_hz = 41.5;
+  req.model_source = std::string(kMaxSourceLength - 5, 'p') + ".toml";  // the bound, exactly
   ASSERT_TRUE(writer->Write(req).ok());
 
   auto got = TakeUntil(*server, *reader, 1, [&](const Sample<JobRequestValue>& s) {
@@ -182,6 +195,9 @@ TEST(WireLoopback, RequestPublishedReceivedAndIdentical) {
   EXPECT_EQ(r.uncertainty, req.uncertainty);
   EXPECT_EQ(r.measured, req.measured);
   EXPECT_EQ(r.chunk, req.chunk);
+  EXPECT_EQ(r.envelope_min_speed_m_s, req.envelope_min_speed_m_s);
+  EXPECT_EQ(r.envelope_max_frequency_hz, req.envelope_max_frequency_hz);
+  EXPECT_EQ(r.model_source, req.model_source);
 
   // Unregister = "done" (not alive, no writers), dispose = "cancel" (dds.md P3).
   JobRequestValue cancel = req;
@@ -221,6 +237,15 @@ TEST(WireLoopback, CycloneRejectsSampleBeyondIdlBound) {
   c.c().speeds_m_s._length = c.c().speeds_m_s._maximum = static_cast<uint32_t>(too_many.size());
   c.c().speeds_m_s._buffer = too_many.data();
   EXPECT_LT(dds_write(writer->handle(), &c.c()), 0);
+
+  // So are the enum ranges: one past the last literal is not serialised. (ToC
+  // refuses both cases first, by name: Cyclone 0.10.2 leaks 256 bytes on every
+  // write that fails in serialisation; see the LSan suppression above.)
+  CSample<aeromu_JobRequest> e;
+  ASSERT_TRUE(ToC(JobRequestValue{}, &e).ok());
+  const uint32_t past_last = aeromu_LFT_PAPER + 1;
+  std::memcpy(&e.c().uncertainty.realisation, &past_last, sizeof past_last);
+  EXPECT_LT(dds_write(writer->handle(), &e.c()), 0);
 }
 
 TEST(WireLoopback, ResultsRoutedByClientPartition) {
