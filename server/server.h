@@ -30,7 +30,9 @@ struct ServerConfig {
   std::size_t cache_mb = 512;     ///< Bound of the shared aerodynamic-table cache [MiB].
   double status_period_s = 1.0;   ///< ServerStatus period [s] (also published on changes).
   int chunks_per_thread = 4;      ///< A split sweep gets threads * this many chunks ...
-  std::size_t max_points_per_chunk = 256;  ///< ... or more, so no chunk exceeds this many points.
+  /// ... or more, so no chunk exceeds this many points. Each chunk parses the
+  /// model and solves its modes again (≈ 0.3 ms), so small chunks cost.
+  std::size_t max_points_per_chunk = 2048;
   double drain_timeout_s = 600.0; ///< On SIGTERM: longest wait for queued/running jobs, then cancel.
   Status Validate() const;
 };
