@@ -22,21 +22,6 @@ namespace {
 constexpr auto kWaitSlice = std::chrono::milliseconds(100);
 constexpr size_t kMaxRetired = 4096;
 
-// The request writer: JobRequestWriterQos (docs/wire.md) but KEEP_LAST 1 per
-// instance instead of KEEP_ALL. A KEEP_ALL writer keeps every sample until all
-// matched readers acknowledged it, and a SIGKILLed server stays matched until
-// its participant lease expires (10 s by default): the history fills and Write
-// blocks (dds.md P7), measured 9 s during failover. Each request instance is
-// one job whose latest sample is all that matters (a failover rewrite
-// supersedes the old target), so KEEP_LAST 1 loses nothing, and the short
-// max_blocking keeps the client's thread responsive regardless.
-wire::Qos RequestWriterQos() {
-  wire::Qos q = wire::JobRequestWriterQos();
-  q.KeepLast(1);
-  q.Reliable(DDS_MSECS(200));
-  return q;
-}
-
 enum Token : intptr_t { kGuardToken = 1, kStatusToken, kResultToken, kProgressToken };
 
 struct ServerEntry {
@@ -187,7 +172,7 @@ class DdsBackend final : public Backend {
     AEROMU_ASSIGN_OR_RETURN(auto prog_t, Topic<JobProgressValue>::Create(p));
     AEROMU_ASSIGN_OR_RETURN(auto stat_t, Topic<ServerStatusValue>::Create(p));
     AEROMU_ASSIGN_OR_RETURN(Subscriber sub, Subscriber::Create(p, PartitionQos(ClientPartition(o.client_id))));
-    AEROMU_ASSIGN_OR_RETURN(auto w, Writer<JobRequestValue>::Create(p, req_t, RequestWriterQos()));
+    AEROMU_ASSIGN_OR_RETURN(auto w, Writer<JobRequestValue>::Create(p, req_t, wire::JobRequestWriterQos()));
     AEROMU_ASSIGN_OR_RETURN(auto rr, Reader<JobResultValue>::Create(sub, res_t, JobResultQos()));
     AEROMU_ASSIGN_OR_RETURN(auto pr, Reader<JobProgressValue>::Create(sub, prog_t, JobProgressQos()));
     AEROMU_ASSIGN_OR_RETURN(auto sr, Reader<ServerStatusValue>::Create(p, stat_t, ServerStatusReaderQos()));

@@ -597,7 +597,7 @@ struct Server::Impl {
     } else if (job.failure) {
       // The status of the whole job, exactly as RunJob reports it (a chunk's
       // message would name the point's index within the chunk).
-      result = chunks > 1 ? jobs::RunJob(job.request, &cache) : *job.failure;
+      result = chunks > 1 ? jobs::RunJob(job.request, &cache, job.stop.get_token()) : *job.failure;
     } else {
       StatusOr<nlohmann::json> doc = jobs::MergeResultDocuments(job.request, std::move(job.part_docs));
       if (!doc.ok() && doc.status().code() == StatusCode::kFailedPrecondition) {
@@ -605,7 +605,7 @@ struct Server::Impl {
         // so this is a safety net): the whole job's bits need the whole job.
         spdlog::warn("client={} job={}: {}; recomputing as one job", job.header.client_id, job.header.job_id,
                      doc.status().message());
-        doc = jobs::RunJobDocument(job.request, &cache);
+        doc = jobs::RunJobDocument(job.request, &cache, job.stop.get_token());
       } else if (!doc.ok()) {
         doc = Status(StatusCode::kInternal, "merging chunk results: " + doc.status().message());
       }

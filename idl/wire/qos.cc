@@ -70,7 +70,7 @@ Qos& Qos::Partitions(const std::vector<std::string>& names) {
 
 Qos JobRequestWriterQos() {
   Qos q;
-  q.Reliable().KeepAll().TransientLocal().DurabilityService(1).AutodisposeUnregistered(false);
+  q.Reliable(DDS_MSECS(200)).KeepLast(1).TransientLocal().DurabilityService(1).AutodisposeUnregistered(false);
   return q;
 }
 Qos JobRequestReaderQos() {

@@ -50,10 +50,14 @@ inline constexpr dds_duration_t kProgressDeadline = DDS_MSECS(500);
 // Profiles; writer and reader of a topic must use compatible profiles (offered
 // deadline/lease <= requested, TRANSIENT_LOCAL reader needs TRANSIENT_LOCAL writer).
 
-/// JobRequest (client writer, server reader): RELIABLE, KEEP_ALL, TRANSIENT_LOCAL
-/// with durability_service KEEP_LAST 1 (latest sample of every pending job reaches
-/// a server that starts late); writer has autodispose off, so "unregister" means
-/// done and only an explicit dispose means cancel.
+/// JobRequest (client writer, server reader): RELIABLE, TRANSIENT_LOCAL with
+/// durability_service KEEP_LAST 1 (latest sample of every pending job reaches a
+/// server that starts late); writer has autodispose off, so "unregister" means
+/// done and only an explicit dispose means cancel. The writer keeps the LAST
+/// sample per instance (each job is an instance; a failover rewrite supersedes
+/// the old target) with max_blocking 200 ms: a KEEP_ALL writer blocked 9 s on a
+/// kill -9'd server that stayed matched until its lease ran out (dds.md P7).
+/// The reader keeps all (the server takes every sample promptly).
 Qos JobRequestWriterQos();
 Qos JobRequestReaderQos();
 /// JobResult: RELIABLE, KEEP_ALL, VOLATILE, automatic liveliness `lease`.

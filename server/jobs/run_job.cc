@@ -166,9 +166,9 @@ StatusOr<json> RunJobDocument(const JobRequest& request, aero::AeroTableCache* c
   }
 }
 
-JobResult RunJob(const JobRequest& request, aero::AeroTableCache* cache) {
+JobResult RunJob(const JobRequest& request, aero::AeroTableCache* cache, std::stop_token stop) {
   JobResult result;
-  StatusOr<json> out = RunJobDocument(request, cache);
+  StatusOr<json> out = RunJobDocument(request, cache, std::move(stop));
   if (!out.ok()) {
     result.status = out.status();
     return result;

@@ -12,12 +12,12 @@
 
 namespace aeromu::jobs {
 
-/// Never throws: any exception from below becomes a kInternal status.
-JobResult RunJob(const JobRequest& request, aero::AeroTableCache* cache);
+/// Never throws: any exception from below becomes a kInternal status. `stop`
+/// cancels it between points (p-k speeds, mu problems): kCancelled.
+JobResult RunJob(const JobRequest& request, aero::AeroTableCache* cache, std::stop_token stop = {});
 
 /// The result document RunJob prints, for callers that merge chunk documents
 /// (server, embedded server) without printing and re-parsing them. Never throws.
-/// `stop` cancels it between points (p-k speeds, mu problems): kCancelled.
 StatusOr<nlohmann::json> RunJobDocument(const JobRequest& request, aero::AeroTableCache* cache,
                                         std::stop_token stop = {});
 

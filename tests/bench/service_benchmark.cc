@@ -27,6 +27,7 @@ inline std::string ServerBinary() {
 
 #include "client/client.h"
 #include "core/io/model_file.h"
+#include "server/jobs/chunking.h"
 #include "server/jobs/run_job.h"
 #include "tests/integration/server_process.h"
 
@@ -311,5 +312,27 @@ void BM_Sweep_RunJob(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(aeromu::jobs::RunJob(r, &cache).json.size());
 }
 BENCHMARK(BM_Sweep_RunJob)->ArgName("murs0_frf1")->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same sweep as SplitJob's chunks run one after the other in process, and
+// merged: the serial cost of splitting (no threads, no DDS).
+void BM_Sweep_RunJobChunks(benchmark::State& state) {
+  const JobRequest r = SweepFor(state.range(0));
+  aeromu::aero::AeroTableCache cache;
+  (void)aeromu::jobs::RunJob(r, &cache);
+  for (auto _ : state) {
+    std::vector<nlohmann::json> docs;
+    for (const JobRequest& part : aeromu::jobs::SplitJob(r, static_cast<int>(state.range(1))))
+      docs.push_back(aeromu::jobs::RunJobDocument(part, &cache).value());
+    benchmark::DoNotOptimize(aeromu::jobs::MergeResultDocuments(r, std::move(docs)).value().dump().size());
+  }
+}
+BENCHMARK(BM_Sweep_RunJobChunks)
+    ->ArgNames({"murs0_frf1", "chunks"})
+    ->Args({0, 4})
+    ->Args({0, 8})
+    ->Args({1, 20})
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace

@@ -12,8 +12,10 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "client/client.h"
+#include "core/io/measured_frf.h"
 #include "core/io/model_file.h"
 #include "server/jobs/run_job.h"
 #include "tests/integration/server_process.h"
@@ -35,6 +37,7 @@ constexpr int kDomainCli = 205;
 constexpr int kDomainBusy = 206;
 constexpr int kDomainExample = 207;
 constexpr int kDomainNoServer = 208;
+constexpr int kDomainSettings = 200;
 
 const std::string kKth = std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml";
 const std::string kGoland = std::string(AEROMU_SOURCE_DIR) + "/models/goland.toml";
@@ -201,6 +204,54 @@ TEST(ClientIntegration, TwoServersShareASweepIdenticalToOneServerAndRunJob) {
     const std::string& log = c.server_id == s1->server_id() ? log1 : log2;
     EXPECT_EQ(CountComputed(log, client->client_id(), c.job_id), 1) << "chunk " << c.index;
   }
+}
+
+TEST(ClientIntegration, MuvalWithItsUncertaintySettingsSharedByTwoServersIsRunJobs) {
+  // Structure, realisation, alpha, coefficients and sensors travel over DDS
+  // (idl UncertaintySettings) and the muval chunks of two servers merge to the
+  // bits of the whole job in process.
+  auto s1 = StartServer(kDomainSettings, "settings-a");
+  auto s2 = StartServer(kDomainSettings, "settings-b");
+  ASSERT_TRUE(s1 && s2);
+  auto client = MakeClient(kDomainSettings);
+  ASSERT_TRUE(client.ok()) << client.status();
+  ASSERT_TRUE(client->WaitForServers(2, 20s).ok());
+  jobs::JobRequest req;
+  req.kind = jobs::JobKind::kMuval;
+  req.model_toml = io::ReadTextFile(kKth).value();
+  req.model_source = kKth;
+  req.alpha = 0.13;
+  req.uncertainty_structure = "modal-participation";
+  req.lft_realisation = "paper";
+  req.uncertain_coefficients = {"1:1-3", "2:1-3", "flap:1-2"};
+  req.sensors = {"y1", "y3"};
+  auto rows = io::ParseMeasuredFrf(io::ReadTextFile(std::string(AEROMU_SOURCE_DIR) +
+                                                    "/models/kth-labwing-synthetic-frf.csv").value());
+  ASSERT_TRUE(rows.ok()) << rows.status();
+  for (const auto& row : *rows) req.measured.push_back({row.speed_m_s, row.frequency_hz, row.sensor, row.re, row.im});
+  const std::string ref = Reference(req);
+  const nlohmann::json doc = nlohmann::json::parse(ref);
+  ASSERT_EQ(doc["uncertainty"]["structure"], "modal-participation");
+  ASSERT_EQ(doc["uncertainty"]["realisation"], "paper");
+  ASSERT_EQ(doc["uncertainty"]["coefficients"].size(), 8u);
+  ASSERT_EQ(doc["points"].size(), 90u);  // y1 and y3 only
+
+  auto h = client->Submit(req);
+  ASSERT_TRUE(h.ok()) << h.status();
+  StatusOr<std::string> merged = h->Wait(Clock::now() + 60s);
+  ASSERT_TRUE(merged.ok()) << merged.status();
+  EXPECT_EQ(*merged, ref);
+  EXPECT_EQ(h->chunks().size(), 2u);
+
+  // A model error names the file the client read, not the wire field.
+  req.model_toml = "[structure\nnot = = toml";
+  req.model_source = "/lab/wings/broken-wing.toml";
+  auto bad = client->Submit(req);
+  ASSERT_TRUE(bad.ok()) << bad.status();
+  StatusOr<std::string> err = bad->Wait(Clock::now() + 30s);
+  ASSERT_FALSE(err.ok());
+  EXPECT_EQ(err.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(err.status().message().find("/lab/wings/broken-wing.toml"), std::string::npos) << err.status();
 }
 
 TEST(ClientIntegration, KillNineOfOneServerMidSweepCompletesOnTheOther) {
