@@ -10,6 +10,7 @@
 #include <climits>
 #include <cstdlib>
 #include <string>
+#include <thread>
 
 namespace aeromu_bench {
 inline std::string ServerBinary() {
@@ -312,6 +313,29 @@ void BM_Sweep_RunJob(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(aeromu::jobs::RunJob(r, &cache).json.size());
 }
 BENCHMARK(BM_Sweep_RunJob)->ArgName("murs0_frf1")->Arg(0)->Arg(1)->Iterations(3)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The machine's ceiling for any 2-way speed-up: `threads` independent copies of
+// the whole sweep at once, each on its own thread and table cache (nothing
+// shared, nothing to wait for). Ceiling = threads x T(1 copy) / T(threads copies).
+void BM_Sweep_IndependentCopies(benchmark::State& state) {
+  const JobRequest r = SweepFor(state.range(0));
+  const int copies = static_cast<int>(state.range(1));
+  std::vector<aeromu::aero::AeroTableCache> caches(static_cast<size_t>(copies));
+  for (auto& c : caches) (void)aeromu::jobs::RunJob(r, &c);
+  for (auto _ : state) {
+    std::vector<std::thread> threads;
+    for (int i = 0; i < copies; ++i)
+      threads.emplace_back([&, i] { benchmark::DoNotOptimize(aeromu::jobs::RunJob(r, &caches[static_cast<size_t>(i)]).json.size()); });
+    for (auto& t : threads) t.join();
+  }
+}
+BENCHMARK(BM_Sweep_IndependentCopies)
+    ->ArgNames({"murs0_frf1", "copies"})
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // The same sweep as SplitJob's chunks run one after the other in process, and
 // merged: the serial cost of splitting (no threads, no DDS).
