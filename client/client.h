@@ -85,9 +85,11 @@ struct SubmitOptions {
   /// Called on the client's internal thread after every progress change. Must
   /// be quick and must not call Wait() (it may call Cancel()).
   std::function<void(const Progress&)> on_progress;
-  /// Upper bound on the number of chunks; 0 = automatic (one per live server,
-  /// balanced by their queue length and threads; 4 per worker when embedded);
-  /// 1 = never split. Only frf and murs sweeps are split (jobs::IsSplittable).
+  /// Upper bound on the number of chunks; 0 = automatic: 4 chunks per live
+  /// server, handed out one at a time per server as each finishes its last one,
+  /// so faster or less loaded servers take more (4 per worker when embedded).
+  /// N > 0: N chunks sent at once, balanced by queue length and threads.
+  /// 1 = never split. Only frf, murs and muval are split (jobs::IsSplittable).
   int max_chunks = 0;
 };
 

@@ -21,6 +21,7 @@ namespace {
 
 constexpr auto kWaitSlice = std::chrono::milliseconds(100);
 constexpr size_t kMaxRetired = 4096;
+constexpr int kChunksPerServer = 4;  // automatic chunking: chunks per live server
 
 enum Token : intptr_t { kGuardToken = 1, kStatusToken, kResultToken, kProgressToken };
 
@@ -511,7 +512,7 @@ class DdsBackend final : public Backend {
         if (writers.ok() && servers.size() < *writers && now - FirstAliveSince() < settle_) return true;
       }
       const int n = sweep.max_chunks > 0 ? sweep.max_chunks
-                                         : (sweep.target == kAutoTarget ? static_cast<int>(servers.size()) : 1);
+                                         : (sweep.target == kAutoTarget ? kChunksPerServer * static_cast<int>(servers.size()) : 1);
       const std::vector<jobs::JobRequest> parts = jobs::SplitJob(sweep.request, n);
       const uint64_t sweep_id = sweep.state->sweep_id;
       std::vector<ChunkReport> reports;
@@ -550,20 +551,27 @@ class DdsBackend final : public Backend {
         if (!c.done && !c.server.empty())
           for (size_t s = 0; s < servers.size(); ++s)
             if (servers[s].server_id == c.server) ++in_flight[s];
+    // Automatic chunking pulls: a server holds at most one chunk of this
+    // client at a time and gets the next when it delivers (its workers split
+    // the chunk among themselves), so the work follows the servers' speed.
+    const bool pull = sweep.max_chunks == 0 && sweep.target == kAutoTarget;
     for (Chunk& c : sweep.chunks) {
       if (c.done || !c.server.empty() || now < c.not_before) continue;
       std::vector<ServerInfo> pool;
       std::vector<uint32_t> pool_load;
-      for (size_t s = 0; s < servers.size(); ++s)
-        if (!c.refused.count(servers[s].server_id)) {
-          pool.push_back(servers[s]);
-          pool_load.push_back(in_flight[s]);
-        }
-      if (pool.empty()) {  // every server refused once: try them all again
+      auto fill = [&](bool honour_refusals) {
+        for (size_t s = 0; s < servers.size(); ++s)
+          if ((!honour_refusals || !c.refused.count(servers[s].server_id)) && (!pull || in_flight[s] == 0)) {
+            pool.push_back(servers[s]);
+            pool_load.push_back(in_flight[s]);
+          }
+      };
+      fill(true);
+      if (pool.empty() && !c.refused.empty()) {  // every free server refused once: try them all again
         c.refused.clear();
-        pool = servers;
-        pool_load = in_flight;
+        fill(false);
       }
+      if (pool.empty()) break;  // pulling: every server holds a chunk
       const size_t pick = BalanceChunks(1, pool, pool_load).front();
       c.request.header.target_server = pool[pick].server_id;
       const Status w = e_->requests.Write(c.request);

@@ -269,7 +269,7 @@ void BM_Sweep_Dds(benchmark::State& state) {
   auto servers = StartServers(domain, servers_n, threads);
   Client client = MakeClient(domain);
   if (!client.WaitForServers(static_cast<size_t>(servers_n), 20s).ok()) return state.SkipWithError("no server");
-  SubmitOptions so;  // automatic: one chunk per live server
+  SubmitOptions so;  // automatic: 4 chunks per live server, pulled one at a time
   const JobRequest r = SweepFor(state.range(0));
   RunOnce(state, client, r, so);  // warm the servers' table caches
   for (auto _ : state) RunOnce(state, client, r, so);

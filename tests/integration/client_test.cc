@@ -153,8 +153,8 @@ TEST(ClientIntegration, ClientStartedBeforeServerCompletesWhenServerComesUp) {
   StatusOr<std::string> r = h->Wait(Clock::now() + 40s);
   ASSERT_TRUE(r.ok()) << r.status();
   EXPECT_EQ(*r, Reference(req));
-  ASSERT_EQ(h->chunks().size(), 1u);
-  EXPECT_EQ(h->chunks()[0].server_id, server->server_id());
+  ASSERT_EQ(h->chunks().size(), 4u);  // automatic: 4 per live server
+  for (const ChunkReport& c : h->chunks()) EXPECT_EQ(c.server_id, server->server_id());
 }
 
 TEST(ClientIntegration, TwoServersShareASweepIdenticalToOneServerAndRunJob) {
@@ -173,7 +173,7 @@ TEST(ClientIntegration, TwoServersShareASweepIdenticalToOneServerAndRunJob) {
   ASSERT_TRUE(merged.ok()) << merged.status();
   EXPECT_EQ(*merged, ref);
   const std::vector<ChunkReport> chunks = both->chunks();
-  ASSERT_EQ(chunks.size(), 2u);
+  ASSERT_EQ(chunks.size(), 8u);  // automatic: 4 per live server, pulled
   std::set<std::string> servers;
   for (const ChunkReport& c : chunks) {
     EXPECT_TRUE(c.done);
@@ -241,7 +241,10 @@ TEST(ClientIntegration, MuvalWithItsUncertaintySettingsSharedByTwoServersIsRunJo
   StatusOr<std::string> merged = h->Wait(Clock::now() + 60s);
   ASSERT_TRUE(merged.ok()) << merged.status();
   EXPECT_EQ(*merged, ref);
-  EXPECT_EQ(h->chunks().size(), 2u);
+  std::set<std::string> servers;
+  for (const ChunkReport& c : h->chunks()) servers.insert(c.server_id);
+  EXPECT_EQ(h->chunks().size(), 8u);
+  EXPECT_EQ(servers.size(), 2u);
 
   // A model error names the file the client read, not the wire field.
   req.model_toml = "[structure\nnot = = toml";
