@@ -11,35 +11,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/common/cli_run.h"
+
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-CliRun RunCli(const std::string& args) {
-  // One file per call: CTest runs the cases of this binary as parallel processes.
-  static int calls = 0;
-  const std::string err_file = ::testing::TempDir() + "/aeromu_cli_stderr." + std::to_string(getpid()) + "." +
-                               std::to_string(++calls) + ".txt";
-  const std::string cmd = std::string(AEROMU_CLI) + " " + args + " 2>" + err_file;
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (FILE* e = fopen(err_file.c_str(), "r")) {
-    while ((n = fread(buf.data(), 1, buf.size(), e)) > 0) r.err.append(buf.data(), n);
-    fclose(e);
-  }
-  std::remove(err_file.c_str());
-  return r;
-}
+using aeromu::testing::CliRun;
+using aeromu::testing::RunCli;
 
 const std::string kGoland = std::string(AEROMU_SOURCE_DIR) + "/models/goland.toml";
 const std::string kKth = std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml";

@@ -18,6 +18,7 @@
 #include "core/io/measured_frf.h"
 #include "core/io/model_file.h"
 #include "server/jobs/run_job.h"
+#include "tests/common/cli_run.h"
 #include "tests/integration/server_process.h"
 
 namespace aeromu::client {
@@ -446,23 +447,11 @@ TEST(ClientDds, NoServerTimesOutNamingTheCause) {
   EXPECT_EQ(Client::Create(ClientOptions{}).status().code(), StatusCode::kFailedPrecondition);
 }
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-};
+using testing::CliRun;
 
+// The CLI without any DDS configuration (embedded server) or as given.
 CliRun RunCli(const std::string& args, bool embedded) {
-  const std::string cmd =
-      std::string(embedded ? "env -u CYCLONEDDS_URI " : "") + AEROMU_CLI + " " + args + " 2>/dev/null";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return testing::RunCli(args, embedded ? "env -u CYCLONEDDS_URI " : "");
 }
 
 TEST(ClientIntegration, CliServerAutoJsonIdenticalToEmbedded) {
