@@ -125,7 +125,7 @@ StatusOr<AeroTable> AeroTable::Build(const structure::WingStructure& wing,
 
   auto impl = std::make_unique<Impl>();
   impl->theory = settings.theory;
-  impl->b_ref = settings.reference_semichord ? *settings.reference_semichord : MeanSemichord(wing);
+  impl->b_ref = ReferenceSemichord(settings, wing);
   if (!(impl->b_ref > 0.0)) return InvalidArgument("aero table: mean semichord of the wing is not > 0");
   impl->k_max = std::max(settings.k_max, k_max_at_least);
   impl->M = M;

@@ -62,6 +62,10 @@ SectionGeometry SectionGeometryAt(const structure::WingStructure& wing, double y
   return GeometryAt(wing, y, InFlap(wing, y));
 }
 
+double ReferenceSemichord(const AeroSettings& settings, const structure::WingStructure& wing) {
+  return settings.reference_semichord ? *settings.reference_semichord : MeanSemichord(wing);
+}
+
 double MeanSemichord(const structure::WingStructure& wing) {
   // Area-weighted mean semichord int b^2 dy / int b dy (half the mean
   // aerodynamic chord), exact for chords linear between stations.

@@ -2,6 +2,7 @@
 // against the mode shapes, giving A(ik), a(ik) of Eq. (1) in modal coordinates.
 #pragma once
 
+#include "core/aero/aero_settings.h"
 #include "core/aero/generalized_forces.h"
 #include "core/aero/theodorsen.h"
 #include "core/common/status.h"
@@ -15,6 +16,9 @@ SectionGeometry SectionGeometryAt(const structure::WingStructure& wing, double y
 
 /// Mean semichord over the span [m], the default reference semichord.
 double MeanSemichord(const structure::WingStructure& wing);
+
+/// b_ref in k = omega b_ref / u [m]: aero.reference_semichord, else MeanSemichord.
+double ReferenceSemichord(const AeroSettings& settings, const structure::WingStructure& wing);
 
 /// A(ik), a(ik) at reference reduced frequency k = omega b_ref / u (k >= 0):
 ///   A_ij = int_0^L [w_i, theta_i] Abar_{2x2}(k b(y)/b_ref, y) [w_j, theta_j]^T dy,

@@ -27,7 +27,7 @@ StatusOr<WingSystem> BuildWingSystem(const WingModel& model, const std::string& 
   aero::AeroSettings settings = model.aero;
   if (options.theory) settings.theory = *options.theory;
   // Tables are cached on a coarse k_max ladder so that nearby jobs share one.
-  const double b_ref = settings.reference_semichord.value_or(aero::MeanSemichord(model.structure));
+  const double b_ref = aero::ReferenceSemichord(settings, model.structure);  // the table's b_ref
   const double k_need = std::max(
       settings.k_max, RequiredKMax(ws.modal, b_ref, options.min_speed_m_s, options.max_omega));
   double k_table = settings.k_max;
