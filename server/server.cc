@@ -22,6 +22,7 @@
 #include "idl/wire/wire.h"
 #include "server/convert.h"
 #include "server/jobs/chunking.h"
+#include "server/jobs/result_size.h"
 #include "server/jobs/run_job.h"
 
 #ifndef AEROMU_VERSION
@@ -503,10 +504,14 @@ struct Server::Impl {
         // 4 MiB model do not hold 256 copies; RunChunk puts it back for the
         // chunk it runs. (Measured data is split, muval's axis, not copied.)
         std::vector<jobs::JobRequest> parts;
+        // A result that could never be sent is refused before computing it
+        // (other errors are left to RunJob, which names them as it always does).
+        Status fits = jobs::CheckResultFits(job->request, wire::kMaxResultJsonBytes);
+        if (fits.code() != StatusCode::kOutOfRange) fits = Status::Ok();
         try {
           jobs::JobRequest skeleton = job->request;
           skeleton.model_toml.clear();
-          parts = jobs::SplitJob(skeleton, ChunksFor(skeleton));
+          if (fits.ok()) parts = jobs::SplitJob(skeleton, ChunksFor(skeleton));
         } catch (...) {
           parts.clear();
         }
@@ -520,8 +525,9 @@ struct Server::Impl {
           job->part_docs.assign(parts.size(), nlohmann::json());
           job->parts = std::move(parts);
           job->last_progress = Clock::now();
-          if (job->cancel != CancelReason::kNone) {
-            // Cancelled while splitting: nothing runs.
+          if (!fits.ok() && job->cancel == CancelReason::kNone) job->failure = jobs::JobResult{fits, std::string()};
+          if (job->cancel != CancelReason::kNone || job->failure) {
+            // Cancelled while splitting, or refused: nothing runs.
             if (!job->finalized) {
               job->finalized = true;
               active_.erase(std::find(active_.begin(), active_.end(), job));
@@ -534,7 +540,7 @@ struct Server::Impl {
           }
         }
         if (!job) continue;
-        if (job->cancel != CancelReason::kNone) {
+        if (job->cancel != CancelReason::kNone || job->failure) {
           Publish(*job);
           continue;
         }

@@ -198,6 +198,15 @@ TEST(ServerProcess, HostileRequestsGetErrorsAndTheServerStaysUp) {
     req.model_document = "[structure\nthis is = = not toml";
     expect_error(req, StatusCode::kInvalidArgument, "model_document");
   }
+  {  // muval whose result could never be sent (> 16 MiB of JSON): refused before
+     // its 120 000 mu problems (minutes of computing) start
+    auto req = FrfRequest(f.client->NextHeader(id), 0);
+    req.kind = wire::JobKind::kMuval;
+    req.theory = wire::Theory::kModelDefault;
+    req.uncertainty.alpha = 0.13;
+    req.measured.assign(120000, wire::MeasuredPointValue{15.0, 3.0, "y1", 1e-3, 1e-3});
+    expect_error(req, StatusCode::kOutOfRange, "120000 points need at least");
+  }
   {  // NaN speed
     auto req = FrfRequest(f.client->NextHeader(id), 10);
     req.speeds_m_s = {std::numeric_limits<double>::quiet_NaN()};
