@@ -71,9 +71,16 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/aeromuConfig.cmake ${CMAKE_CURRENT_BIN
 # CTest: install component aeromu_dev into a temporary prefix and build and run
 # a tiny outside project against it (tests/install/).
 if(AEROMU_BUILD_TESTS)
+  # With AEROMU_SANITIZE the installed archives are instrumented, so the
+  # consumer must link the ASan/UBSan runtimes too (same flags as the top level).
+  set(_consumer_link_flags)
+  if(AEROMU_SANITIZE)
+    set(_consumer_link_flags -DCONSUMER_LINK_FLAGS=-fsanitize=address,undefined)
+  endif()
   add_test(NAME InstallConsumer.FindPackageAndLinkClient
     COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-consumer -DGENERATOR=${CMAKE_GENERATOR}
+            ${_consumer_link_flags}
             -P ${PROJECT_SOURCE_DIR}/tests/install/run_consumer_test.cmake)
   set_tests_properties(InstallConsumer.FindPackageAndLinkClient PROPERTIES LABELS unit TIMEOUT 120)
 endif()

@@ -18,11 +18,11 @@
 
 #include "idl/wire/wire.h"
 
-// Cyclone 0.10.2 leaks its 256-byte serialisation buffer whenever dds_write
-// fails in serialisation (measured: one leak per failed write, for a sequence
-// beyond its bound and for an out-of-range enum alike). CycloneRejectsSampleBeyondIdlBound
-// does that on purpose; our Writer never can, because ToC refuses such samples
-// first. The suppression names only leaks allocated inside dds_write; libddsc
+// Cyclone 0.10.2 leaks a 256-byte serialisation buffer when dds_write fails on
+// an enum outside its literals (measured with LSan: one leak per such write; a
+// sequence beyond its bound was refused without a leak in the isolated run).
+// CycloneRejectsSampleBeyondIdlBound does both on purpose; our Writer never
+// can, because ToC refuses such samples first. The suppression names only leaks allocated inside dds_write; libddsc
 // has no frame pointers, so the slow unwinder is needed to see that frame.
 // Both hooks are read only by the ASan/LSan build.
 extern "C" const char* __lsan_default_suppressions() { return "leak:dds_write\n"; }
