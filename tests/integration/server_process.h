@@ -243,6 +243,19 @@ class TestClient {
     return progress_by_job_[job_id];
   }
 
+  /// Waits up to `timeout` for the latest progress sample of `job_id` to
+  /// satisfy `pred`; false if none did in time.
+  bool WaitProgress(uint64_t job_id, const std::function<bool(const wire::JobProgressValue&)>& pred,
+                    std::chrono::milliseconds timeout) {
+    const auto end = Clock::now() + timeout;
+    for (;;) {
+      const auto& got = Progress(job_id);
+      if (!got.empty() && pred(got.back())) return true;
+      if (Clock::now() >= end) return false;
+      std::this_thread::sleep_for(5ms);
+    }
+  }
+
   /// Waits up to `timeout` for a status of `server_id` satisfying `pred`.
   StatusOr<wire::ServerStatusValue> WaitStatus(const std::string& server_id,
                                                const std::function<bool(const wire::ServerStatusValue&)>& pred,

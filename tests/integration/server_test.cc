@@ -112,10 +112,8 @@ TEST(ServerProcess, FrfThroughServerIsBitIdenticalToRunJob) {
   // It ran as several chunks, with progress up to done == total. Progress and
   // result are different topics (no order between them): wait, bounded, for
   // the last progress sample.
-  const auto until = Clock::now() + 5s;
-  while (Clock::now() < until && (f.client->Progress(req.header.job_id).empty() ||
-                                  f.client->Progress(req.header.job_id).back().message != "done"))
-    std::this_thread::sleep_for(10ms);
+  (void)f.client->WaitProgress(req.header.job_id,
+                               [](const wire::JobProgressValue& p) { return p.message == "done"; }, 5s);
   const auto progress = f.client->Progress(req.header.job_id);
   ASSERT_FALSE(progress.empty());
   EXPECT_GT(progress.back().total, 1u);
@@ -277,10 +275,8 @@ TEST(ServerProcess, FullQueueGetsABusyReply) {
   const auto a = FrfRequest(f.client->NextHeader(id), 20000, 0.5, 0.0005);  // long: runs on the worker
   ASSERT_TRUE(f.client->Send(a).ok());
   // Wait until A has started (its progress total is its chunk count).
-  const auto end = Clock::now() + 20s;
-  while (Clock::now() < end && (f.client->Progress(a.header.job_id).empty() ||
-                                f.client->Progress(a.header.job_id).back().total == 0))
-    std::this_thread::sleep_for(10ms);
+  (void)f.client->WaitProgress(a.header.job_id,
+                               [](const wire::JobProgressValue& p) { return p.total != 0; }, 20s);
   const auto b = FrfRequest(f.client->NextHeader(id), 20000, 0.5, 0.0005);  // waits in the queue
   ASSERT_TRUE(f.client->Send(b).ok());
   ASSERT_TRUE(f.client->WaitStatus(id, [](const wire::ServerStatusValue& s) { return s.queue_length == 1; }, 10s).ok());
@@ -312,10 +308,8 @@ TEST(ServerProcess, CancellationFreesTheWorkers) {
   const std::string id = f.server->server_id();
   const auto big = FrfRequest(f.client->NextHeader(id), 60000, 0.5, 0.0002);
   ASSERT_TRUE(f.client->Send(big).ok());
-  const auto end = Clock::now() + 20s;
-  while (Clock::now() < end && (f.client->Progress(big.header.job_id).empty() ||
-                                f.client->Progress(big.header.job_id).back().done == 0))
-    std::this_thread::sleep_for(10ms);
+  (void)f.client->WaitProgress(big.header.job_id,
+                               [](const wire::JobProgressValue& p) { return p.done != 0; }, 20s);
   ASSERT_FALSE(f.client->Progress(big.header.job_id).empty());
   const auto t0 = Clock::now();
   ASSERT_TRUE(f.client->Cancel(big).ok());
@@ -345,10 +339,8 @@ TEST(ServerProcess, CancellingARunningRobustJobStopsItBetweenSpeeds) {
   robust.uncertainty.coefficients = {"all"};
   for (int i = 0; i < 3000; ++i) robust.speeds_m_s.push_back(2.0 + 0.005 * i);
   ASSERT_TRUE(f.client->Send(robust).ok());
-  const auto end = Clock::now() + 20s;
-  while (Clock::now() < end && (f.client->Progress(robust.header.job_id).empty() ||
-                                f.client->Progress(robust.header.job_id).back().total == 0))
-    std::this_thread::sleep_for(10ms);
+  (void)f.client->WaitProgress(robust.header.job_id,
+                               [](const wire::JobProgressValue& p) { return p.total != 0; }, 20s);
   ASSERT_FALSE(f.client->Progress(robust.header.job_id).empty());
   std::this_thread::sleep_for(500ms);  // well inside the computation
   ASSERT_TRUE(f.client->Cancel(robust).ok());
@@ -369,10 +361,8 @@ TEST(ServerProcess, SigtermWhileAJobRunsDeliversItsResultThenExitsZero) {
   const std::string id = f.server->server_id();
   const auto job = FrfRequest(f.client->NextHeader(id), 30000, 0.5, 0.0005);  // ~1.5 s on 2 workers
   ASSERT_TRUE(f.client->Send(job).ok());
-  const auto end = Clock::now() + 20s;
-  while (Clock::now() < end && (f.client->Progress(job.header.job_id).empty() ||
-                                f.client->Progress(job.header.job_id).back().total == 0))
-    std::this_thread::sleep_for(5ms);
+  (void)f.client->WaitProgress(job.header.job_id,
+                               [](const wire::JobProgressValue& p) { return p.total != 0; }, 20s);
   f.server->Terminate();
   ASSERT_TRUE(f.client->WaitStatus(id, [](const wire::ServerStatusValue& s) {
     return s.state == wire::ServerState::kDraining || s.state == wire::ServerState::kStopping; }, 10s).ok());
