@@ -1,6 +1,6 @@
 # Job execution shared by the server's workers and the CLI's embedded server.
 aeromu_library(NAME jobs SOURCES jobs/run_job.cc jobs/chunking.cc jobs/job_common.cc jobs/robust_jobs.cc
-  jobs/result_size.cc
+  jobs/result_size.cc jobs/measured_points.cc
   PUBLIC_DEPS aeromu::aeroelastic aeromu::aero aeromu::common nlohmann_json::nlohmann_json
   PRIVATE_DEPS aeromu::robust aeromu::io)
 

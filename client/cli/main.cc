@@ -21,8 +21,8 @@
 #include "client/cli/ranges.h"
 #include "client/cli/tables.h"
 #include "client/client.h"
-#include "core/io/measured_frf.h"
 #include "core/io/model_file.h"
+#include "server/jobs/measured_points.h"
 #include "server/jobs/robust_jobs.h"
 
 namespace {
@@ -124,9 +124,7 @@ const std::vector<Command>& Commands() {
        },
        [](const Args& a, JobRequest* r) {
          AEROMU_ASSIGN_OR_RETURN(const std::string csv, aeromu::io::ReadTextFile(a.data));
-         AEROMU_ASSIGN_OR_RETURN(const auto rows, aeromu::io::ParseMeasuredFrf(csv, a.data));
-         for (const auto& row : rows)
-           r->measured.push_back({row.speed_m_s, row.frequency_hz, row.sensor, row.re, row.im});
+         AEROMU_ASSIGN_OR_RETURN(r->measured, aeromu::jobs::ParseMeasuredPoints(csv, a.data));
          return FillUncertainty(a, r);
        }},
       {"murs", "mu_RS (Eq. 14) bounds on a speeds x frequencies grid", JobKind::kMurs,

@@ -15,10 +15,10 @@
 #include <nlohmann/json.hpp>
 
 #include "client/client.h"
-#include "core/io/measured_frf.h"
 #include "core/io/model_file.h"
 #include "server/jobs/run_job.h"
 #include "tests/common/cli_run.h"
+#include "tests/common/kth_jobs.h"
 #include "tests/integration/server_process.h"
 
 namespace aeromu::client {
@@ -226,10 +226,8 @@ TEST(ClientIntegration, MuvalWithItsUncertaintySettingsSharedByTwoServersIsRunJo
   req.lft_realisation = "paper";
   req.uncertain_coefficients = {"1:1-3", "2:1-3", "flap:1-2"};
   req.sensors = {"y1", "y3"};
-  auto rows = io::ParseMeasuredFrf(io::ReadTextFile(std::string(AEROMU_SOURCE_DIR) +
-                                                    "/models/kth-labwing-synthetic-frf.csv").value());
-  ASSERT_TRUE(rows.ok()) << rows.status();
-  for (const auto& row : *rows) req.measured.push_back({row.speed_m_s, row.frequency_hz, row.sensor, row.re, row.im});
+  req.measured = testing::KthSyntheticMeasured();
+  ASSERT_EQ(req.measured.size(), 180u);
   const std::string ref = Reference(req);
   const nlohmann::json doc = nlohmann::json::parse(ref);
   ASSERT_EQ(doc["uncertainty"]["structure"], "modal-participation");

@@ -7,49 +7,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core/io/measured_frf.h"
-#include "core/io/model_file.h"
 #include "server/jobs/run_job.h"
+#include "tests/common/kth_jobs.h"
 
 namespace aeromu::jobs {
 namespace {
 
-TEST(Chunking, SplitFrfMergesToTheWholeResultBitForBit) {
-  JobRequest r;
-  r.kind = JobKind::kFrf;
-  auto text = io::ReadTextFile(std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml");
-  ASSERT_TRUE(text.ok());
-  r.model_toml = *text;
-  r.theory = "strip";
-  r.speeds_m_s = {12.0};
-  for (int i = 0; i < 23; ++i) r.frequencies_hz.push_back(0.5 + 0.5 * i);
-  aero::AeroTableCache cache;
-  const JobResult whole = RunJob(r, &cache);
-  ASSERT_TRUE(whole.status.ok()) << whole.status;
-  const std::vector<JobRequest> parts = SplitJob(r, 4);
-  ASSERT_EQ(parts.size(), 4u);
-  EXPECT_EQ(parts[0].frequencies_hz.size(), 6u);
-  EXPECT_EQ(parts[3].frequencies_hz.size(), 5u);
-  std::vector<std::string> results;
-  for (const JobRequest& p : parts) {
-    const JobResult pr = RunJob(p, &cache);
-    ASSERT_TRUE(pr.status.ok()) << pr.status;
-    results.push_back(pr.json);
-  }
-  const StatusOr<std::string> merged = MergeResults(r, results);
-  ASSERT_TRUE(merged.ok()) << merged.status();
-  EXPECT_EQ(*merged, whole.json);
-}
+using testing::KthJob;
 
-JobRequest Kth(JobKind kind) {
-  JobRequest r;
-  r.kind = kind;
-  auto text = io::ReadTextFile(std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml");
-  EXPECT_TRUE(text.ok());
-  r.model_toml = *text;
-  return r;
-}
-
+// SplitJob's chunks run one by one and merged (text, as a client merges).
 std::string RunAndMerge(const JobRequest& r, int chunks, aero::AeroTableCache* cache) {
   std::vector<std::string> results;
   for (const JobRequest& p : SplitJob(r, chunks)) {
@@ -62,11 +28,26 @@ std::string RunAndMerge(const JobRequest& r, int chunks, aero::AeroTableCache* c
   return merged.ok() ? *merged : std::string();
 }
 
+TEST(Chunking, SplitFrfMergesToTheWholeResultBitForBit) {
+  JobRequest r = KthJob(JobKind::kFrf);
+  r.theory = "strip";
+  r.speeds_m_s = {12.0};
+  for (int i = 0; i < 23; ++i) r.frequencies_hz.push_back(0.5 + 0.5 * i);
+  aero::AeroTableCache cache;
+  const JobResult whole = RunJob(r, &cache);
+  ASSERT_TRUE(whole.status.ok()) << whole.status;
+  const std::vector<JobRequest> parts = SplitJob(r, 4);
+  ASSERT_EQ(parts.size(), 4u);
+  EXPECT_EQ(parts[0].frequencies_hz.size(), 6u);
+  EXPECT_EQ(parts[3].frequencies_hz.size(), 5u);
+  EXPECT_EQ(RunAndMerge(r, 4, &cache), whole.json);
+}
+
 TEST(Chunking, WideFrfSweepChunksShareTheWholeJobsTable) {
   // 0.5 ... 150 Hz at 12 m/s: the top chunk alone would need a larger k_max than
   // the bottom chunk alone, so without the pinned envelope the chunks' tables
   // (and bits) would differ.
-  JobRequest r = Kth(JobKind::kFrf);
+  JobRequest r = KthJob(JobKind::kFrf);
   r.theory = "strip";
   r.speeds_m_s = {12.0};
   for (int i = 0; i < 300; ++i) r.frequencies_hz.push_back(0.5 + 0.5 * i);
@@ -88,7 +69,7 @@ TEST(Chunking, WideFrfSweepChunksShareTheWholeJobsTable) {
 }
 
 TEST(Chunking, MursSplitPerSpeedAndPerFrequencyBandIsBitIdentical) {
-  JobRequest r = Kth(JobKind::kMurs);
+  JobRequest r = KthJob(JobKind::kMurs);
   r.alpha = 0.1;
   r.speeds_m_s = {0.5, 2.0, 8.0, 32.0};  // the lowest speed sets k_max: chunks alone would differ
   r.frequencies_hz = {2.0, 20.0};
@@ -110,13 +91,10 @@ TEST(Chunking, MursSplitPerSpeedAndPerFrequencyBandIsBitIdentical) {
 TEST(Chunking, MuvalSplitPerMeasuredPointIsBitIdentical) {
   // The bundled synthetic data (4 sensors x 45 points, 15 and 17 m/s): the
   // merged minima, alphas and critical point are the whole job's.
-  JobRequest r = Kth(JobKind::kMuval);
+  JobRequest r = KthJob(JobKind::kMuval);
   r.alpha = 0.13;
-  auto csv = io::ReadTextFile(std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing-synthetic-frf.csv");
-  ASSERT_TRUE(csv.ok());
-  auto rows = io::ParseMeasuredFrf(*csv);
-  ASSERT_TRUE(rows.ok()) << rows.status();
-  for (const auto& row : *rows) r.measured.push_back({row.speed_m_s, row.frequency_hz, row.sensor, row.re, row.im});
+  r.measured = testing::KthSyntheticMeasured();
+  ASSERT_EQ(r.measured.size(), 180u);
   aero::AeroTableCache cache;
   const JobResult whole = RunJob(r, &cache);
   ASSERT_TRUE(whole.status.ok()) << whole.status;
@@ -136,7 +114,7 @@ TEST(Chunking, MuvalSplitPerMeasuredPointIsBitIdentical) {
 }
 
 TEST(Chunking, EnvelopeMustCoverTheRequestsPoints) {
-  JobRequest r = Kth(JobKind::kFrf);
+  JobRequest r = KthJob(JobKind::kFrf);
   r.speeds_m_s = {12.0};
   r.frequencies_hz = {1.0, 5.0};
   r.envelope_max_frequency_hz = 4.0;

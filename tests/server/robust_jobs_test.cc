@@ -4,23 +4,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "core/io/measured_frf.h"
 #include "core/io/model_file.h"
 #include "server/jobs/run_job.h"
+#include "tests/common/kth_jobs.h"
 
 namespace aeromu::jobs {
 namespace {
 
 using nlohmann::json;
 
-JobRequest KthRequest(JobKind kind) {
-  JobRequest r;
-  r.kind = kind;
-  auto text = io::ReadTextFile(std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml");
-  EXPECT_TRUE(text.ok());
-  r.model_toml = *text;
-  return r;
-}
+using testing::KthJob;
 
 TEST(RunMu, RankOneMatrixFileGivesTheExactValue) {
   // Rank-one M = u v^T with scalar complex blocks: mu = sum_i |u_i||v_i|
@@ -41,7 +34,7 @@ TEST(RunMu, RankOneMatrixFileGivesTheExactValue) {
 TEST(RunRobust, KthWingRobustSpeedBelowNominalWithBothBounds) {
   // Done-when of the issue: `aeromu robust models/kth-labwing.toml --alpha 0.13`
   // reports a robust flutter speed below the nominal one, from both bounds.
-  JobRequest r = KthRequest(JobKind::kRobust);
+  JobRequest r = KthJob(JobKind::kRobust);
   r.alpha = 0.13;
   for (double u = 5.0; u <= 30.0 + 1e-9; u += 0.5) r.speeds_m_s.push_back(u);
   aero::AeroTableCache cache;
@@ -60,19 +53,19 @@ TEST(RunRobust, KthWingRobustSpeedBelowNominalWithBothBounds) {
 }
 
 TEST(RunMuval, SyntheticDataNeedNoMoreThanTheNormThatMadeThem) {
-  JobRequest gen = KthRequest(JobKind::kMuval);
+  JobRequest gen = KthJob(JobKind::kMuval);
   gen.alpha = 0.13;
   gen.speeds_m_s = {15.0};
   for (double f = 1.0; f <= 10.0 + 1e-9; f += 1.0) gen.frequencies_hz.push_back(f);
   gen.sensors = {"y1"};
   const auto csv = MakeSyntheticCsv(gen, 0.9, 0.0, 5);
   ASSERT_TRUE(csv.ok()) << csv.status();
-  const auto rows = io::ParseMeasuredFrf(*csv);
-  ASSERT_TRUE(rows.ok()) << rows.status();
-  ASSERT_EQ(rows->size(), 10u);
-  JobRequest r = KthRequest(JobKind::kMuval);
+  JobRequest r = KthJob(JobKind::kMuval);
   r.alpha = 1.0;
-  for (const auto& row : *rows) r.measured.push_back({row.speed_m_s, row.frequency_hz, row.sensor, row.re, row.im});
+  auto measured = ParseMeasuredPoints(*csv);
+  ASSERT_TRUE(measured.ok()) << measured.status();
+  ASSERT_EQ(measured->size(), 10u);
+  r.measured = std::move(measured).value();
   const JobResult res = RunJob(r, nullptr);
   ASSERT_TRUE(res.status.ok()) << res.status;
   const json j = json::parse(res.json);
