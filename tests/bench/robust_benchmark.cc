@@ -8,29 +8,17 @@
 #include <numbers>
 
 #include "core/aeroelastic/wing_system.h"
-#include "core/io/model_file.h"
 #include "core/robust/mu/low_rank_upper_bound.h"
 #include "core/robust/robust_stability.h"
 #include "tests/bench/ab13md.h"
-
+#include "tests/core/robust/robust_test_util.h"
 
 namespace {
 
 using namespace aeromu;
 
-const aeroelastic::WingSystem& Kth() {
-  static const aeroelastic::WingSystem ws = [] {
-    auto m = io::ReadModelFile(std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml");
-    if (!m.ok()) std::abort();
-    aeroelastic::WingSystemOptions o;
-    o.theory = aero::Theory::kLiftingLine;
-    o.min_speed_m_s = 4.0;
-    auto ws = aeroelastic::BuildWingSystem(*m, "bench", nullptr, o);
-    if (!ws.ok()) std::abort();
-    return *ws;
-  }();
-  return ws;
-}
+// The lifting-line KTH wing of the robust tests.
+const aeroelastic::WingSystem& Kth() { return robust::testing::KthLiftingLine(); }
 
 robust::UncertaintyModel Unc(bool all) {
   const int M = Kth().system.num_modes();
