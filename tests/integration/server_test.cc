@@ -70,10 +70,10 @@ void StartServer(int index, ServerOptions options, Fixture* f) {
   ASSERT_TRUE(f->client->WaitForServer(10s).ok());
 }
 
-void ExpectAnswersModes(Fixture& f) {
+void ExpectAnswersModes(Fixture& f, std::chrono::milliseconds within = 20s) {
   const auto req = ModesRequest(f.client->NextHeader(f.server->server_id()));
   ASSERT_TRUE(f.client->Send(req).ok());
-  auto r = f.client->WaitResult(req.header.job_id, 20s);
+  auto r = f.client->WaitResult(req.header.job_id, within);
   ASSERT_TRUE(r.ok()) << r.status();
   EXPECT_EQ(r->status, StatusCode::kOk) << r->message;
   EXPECT_EQ(r->server_id, f.server->server_id());
@@ -316,11 +316,7 @@ TEST(ServerProcess, CancellationFreesTheWorkers) {
   auto r = f.client->WaitResult(big.header.job_id, 10s);
   ASSERT_TRUE(r.ok()) << r.status();
   EXPECT_EQ(r->status, StatusCode::kCancelled) << r->message;
-  const auto small = ModesRequest(f.client->NextHeader(id));
-  ASSERT_TRUE(f.client->Send(small).ok());
-  auto rs = f.client->WaitResult(small.header.job_id, 10s);
-  ASSERT_TRUE(rs.ok()) << rs.status();
-  EXPECT_EQ(rs->status, StatusCode::kOk);
+  ASSERT_NO_FATAL_FAILURE(ExpectAnswersModes(f, 10s));  // the worker is free again
   const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   std::printf("cancel -> cancelled result -> next job done: %.0f ms\n", ms);
   EXPECT_EQ(f.server->Stop(), 0);
@@ -347,11 +343,7 @@ TEST(ServerProcess, CancellingARunningRobustJobStopsItBetweenSpeeds) {
   auto r = f.client->WaitResult(robust.header.job_id, 15s);
   ASSERT_TRUE(r.ok()) << r.status() << " (the job was not interrupted)";
   EXPECT_EQ(r->status, StatusCode::kCancelled) << r->message;
-  const auto small = ModesRequest(f.client->NextHeader(id));
-  ASSERT_TRUE(f.client->Send(small).ok());
-  auto rs = f.client->WaitResult(small.header.job_id, 10s);
-  ASSERT_TRUE(rs.ok()) << rs.status();
-  EXPECT_EQ(rs->status, StatusCode::kOk);
+  ASSERT_NO_FATAL_FAILURE(ExpectAnswersModes(f, 10s));  // the worker is free again
   EXPECT_EQ(f.server->Stop(), 0);
 }
 
