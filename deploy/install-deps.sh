@@ -12,6 +12,7 @@ pkgs=(
   openssl
   libfftw3-dev
   libceres-dev
+  libboost-dev
   clang-14 libfuzzer-14-dev
 )
 missing=()
