@@ -10,8 +10,14 @@ std::complex<double> AeroelasticSystem::InputFactor(double omega) const {
 }
 
 std::complex<double> AeroelasticSystem::OutputFactor(int row, double omega) const {
-  if (row < 0 || row >= sensor_delay_s.size() || sensor_delay_s(row) == 0.0) return 1.0;
-  return std::polar(1.0, -omega * sensor_delay_s(row));
+  std::complex<double> f = 1.0;
+  if (row >= 0 && row < sensor_delay_s.size() && sensor_delay_s(row) != 0.0)
+    f = std::polar(1.0, -omega * sensor_delay_s(row));
+  if (row >= 0 && row < sensor_delay_spread_s.size() && sensor_delay_spread_s(row) != 0.0) {
+    const double x = 0.5 * omega * sensor_delay_spread_s(row);
+    if (x != 0.0) f *= std::sin(x) / x;
+  }
+  return f;
 }
 
 Status AeroelasticSystem::Validate() const {
@@ -24,6 +30,9 @@ Status AeroelasticSystem::Validate() const {
   if (sensor_delay_s.size() != 0 && sensor_delay_s.size() != C.rows())
     return InvalidArgument("aeroelastic system: " + std::to_string(sensor_delay_s.size()) +
                            " sensor delays for " + std::to_string(C.rows()) + " sensors");
+  if (sensor_delay_spread_s.size() != 0 && sensor_delay_spread_s.size() != C.rows())
+    return InvalidArgument("aeroelastic system: " + std::to_string(sensor_delay_spread_s.size()) +
+                           " sensor delay spreads for " + std::to_string(C.rows()) + " sensors");
   return Status::Ok();
 }
 

@@ -45,6 +45,8 @@ struct AeroelasticSystem {
   std::optional<FlapActuator> actuator;
   /// Output latency tau_s [s] per row of C; empty = none.
   Eigen::VectorXd sensor_delay_s;
+  /// Spread D_s [s] of that latency per row of C (sinc(omega D / 2)); empty = none.
+  Eigen::VectorXd sensor_delay_spread_s;
 
   int num_modes() const { return static_cast<int>(Omega.size()); }
   double DynamicPressure(double u) const { return 0.5 * density * u * u; }

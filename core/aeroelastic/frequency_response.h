@@ -20,7 +20,8 @@ struct FrfResult {
 /// y / delta = C Q(i omega, u)^{-1} q(i omega, u) for every frequency and the
 /// sensors `sensor_rows` (indices into system.C; empty = all); with a flap servo
 /// and sensor latencies (AeroelasticSystem) the measured y_s / delta_cmd =
-/// exp(-i omega tau_s) [C Q^{-1} q]_s H_a(i omega).
+/// exp(-i omega tau_s) sinc(omega D_s / 2) [C Q^{-1} q]_s H_a(i omega), D_s the
+/// latency's spread.
 StatusOr<FrfResult> ComputeFrf(const AeroelasticSystem& system,
                                double speed_m_s,
                                const std::vector<double>& frequency_hz,

@@ -25,6 +25,8 @@ std::vector<std::pair<std::string, std::vector<double>>> ActiveEffects(const Win
   }
   for (const structure::Sensor& s : w.sensors)
     if (s.delay_s != 0.0) out.push_back({"sensors." + s.name + ".delay_s", {s.delay_s}});
+  for (const structure::Sensor& s : w.sensors)
+    if (s.delay_spread_s != 0.0) out.push_back({"sensors." + s.name + ".delay_spread_s", {s.delay_spread_s}});
   if (m.aero.end_plate_height_m != 0.0) out.push_back({"aero.end_plate_height", {m.aero.end_plate_height_m}});
   if (m.aero.blockage != 0.0) out.push_back({"aero.blockage", {m.aero.blockage}});
   return out;

@@ -62,6 +62,12 @@ StatusOr<WingSystem> BuildWingSystem(const WingModel& model, const std::string& 
     for (std::size_t j = 0; j < model.structure.sensors.size(); ++j)
       s.sensor_delay_s(static_cast<Eigen::Index>(j)) = model.structure.sensors[j].delay_s;
   }
+  if (std::any_of(model.structure.sensors.begin(), model.structure.sensors.end(),
+                  [](const structure::Sensor& x) { return x.delay_spread_s != 0.0; })) {
+    s.sensor_delay_spread_s.resize(static_cast<Eigen::Index>(model.structure.sensors.size()));
+    for (std::size_t j = 0; j < model.structure.sensors.size(); ++j)
+      s.sensor_delay_spread_s(static_cast<Eigen::Index>(j)) = model.structure.sensors[j].delay_spread_s;
+  }
   s.f = ws.modal.f;
   s.C = ws.modal.C;
   s.sensor_names = ws.modal.sensor_names;

@@ -50,6 +50,7 @@ Status ReadSensor(const toml::table& t, const std::string& path, Sensor* s) {
   AEROMU_RETURN_IF_ERROR(r.Number("y", &s->y, true));
   AEROMU_RETURN_IF_ERROR(r.Number("x", &s->x, true));
   AEROMU_RETURN_IF_ERROR(r.Number("delay_s", &s->delay_s, false));
+  AEROMU_RETURN_IF_ERROR(r.Number("delay_spread_s", &s->delay_spread_s, false));
   return r.NoUnknownKeys();
 }
 
@@ -234,6 +235,7 @@ std::string ModelContentHash(const aeroelastic::WingModel& m) {
   for (const auto& s : w.sensors) {
     os << "|se" << s.name << "," << Fmt(s.y) << "," << Fmt(s.x);
     if (s.delay_s != 0.0) os << ",tau" << Fmt(s.delay_s);
+    if (s.delay_spread_s != 0.0) os << ",spread" << Fmt(s.delay_spread_s);
   }
   const auto& a = m.aero;
   os << "|ae" << aero::TheoryName(a.theory) << "," << Fmt(a.density) << ","

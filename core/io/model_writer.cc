@@ -96,6 +96,7 @@ std::string WriteModel(const aeroelastic::WingModel& m, const std::string& heade
     os << "\n[[sensors]]\n"
        << "name = " << Str(s.name) << "\ny = " << Num(s.y) << "\nx = " << Num(s.x) << "\ndelay_s = "
        << Num(s.delay_s) << "\n";
+    if (s.delay_spread_s != 0.0) os << "delay_spread_s = " << Num(s.delay_spread_s) << "\n";
   }
   if (m.actuator) {
     const aeroelastic::FlapActuator& a = *m.actuator;

@@ -209,6 +209,9 @@ Status WingStructure::Validate() const {
       return Bad(p + "x", s.x, "must be on the chord at y = " + FormatValue(s.y) + ": 0 <= x <= " + FormatValue(chord) + " m");
     AEROMU_RETURN_IF_ERROR(RequireFinite(p + "delay_s", s.delay_s));
     if (s.delay_s < 0.0 || s.delay_s > 10.0) return Bad(p + "delay_s", s.delay_s, "must be in [0, 10] s");
+    AEROMU_RETURN_IF_ERROR(RequireFinite(p + "delay_spread_s", s.delay_spread_s));
+    if (s.delay_spread_s < 0.0 || s.delay_spread_s > 1.0)
+      return Bad(p + "delay_spread_s", s.delay_spread_s, "must be in [0, 1] s");
   }
   return Status::Ok();
 }

@@ -57,6 +57,10 @@ struct Sensor {
   double y = 0.0;  ///< [m]
   double x = 0.0;  ///< [m] aft of the local leading edge.
   double delay_s = 0.0;  ///< Output latency tau [s]: the reading is y exp(-i omega tau).
+  /// Spread of the latency [s]: tau uniform over [tau - D/2, tau + D/2] within a record
+  /// (exposure time, clock drift over the record), so the reading is also times
+  /// sinc(omega D / 2) = sin(omega D / 2) / (omega D / 2).
+  double delay_spread_s = 0.0;
 };
 
 /// Cantilever wing, clamped at y = 0 unless root springs hold its slope/twist.

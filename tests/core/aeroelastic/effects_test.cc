@@ -186,6 +186,33 @@ TEST(SensorDelay, IsAPhaseLinearInFrequencyOnThatSensorOnly) {
   EXPECT_EQ(Frf(Build(with, aero::Theory::kStrip).system, 10.0).g, ga.g);
 }
 
+// A latency spread uniformly over [tau - D/2, tau + D/2] within the record
+// (exposure, clock drift) is the average of exp(-i omega t) over that interval:
+// checked against a 2001-point midpoint average of the pure-delay FRFs (its error
+// (omega D)^2 / (24 n^2) < 1e-7 relative up to 50 Hz), magnitudes not above the
+// pure delay's, D = 0 the pure delay.
+TEST(SensorDelaySpread, IsTheAverageOfPureDelaysOverTheSpread) {
+  const double tau = 0.010, D = 0.012;
+  WingModel pure = Kth(), spread = Kth();
+  pure.structure.sensors[2].delay_s = tau;
+  spread.structure.sensors[2].delay_s = tau;
+  spread.structure.sensors[2].delay_spread_s = D;
+  const FrfResult gp = Frf(Build(pure, aero::Theory::kStrip).system, 10.0);
+  const FrfResult gs = Frf(Build(spread, aero::Theory::kStrip).system, 10.0);
+  const int n = 2001;
+  for (std::size_t i = 0; i < gp.frequency_hz.size(); ++i) {
+    const double w = 2.0 * kPi * gp.frequency_hz[i];
+    std::complex<double> avg = 0.0;
+    for (int j = 0; j < n; ++j) avg += std::polar(1.0, -w * (-0.5 * D + D * (j + 0.5) / n));
+    avg /= static_cast<double>(n);
+    EXPECT_LT(std::abs(gs.g(2, i) - gp.g(2, i) * avg), 1e-7 * std::abs(gp.g(2, i)));
+    EXPECT_LE(std::abs(gs.g(2, i)), std::abs(gp.g(2, i)) * (1.0 + 1e-15));
+    EXPECT_EQ(gs.g(0, i), gp.g(0, i));
+  }
+  spread.structure.sensors[2].delay_spread_s = 0.0;
+  EXPECT_EQ(Frf(Build(spread, aero::Theory::kStrip).system, 10.0).g, gp.g);
+}
+
 // --- tunnel blockage -------------------------------------------------------------
 
 // Blockage dq is the speed change u -> u sqrt(1 + dq) of every aerodynamic term

@@ -67,7 +67,7 @@ std::string WithEveryEffect() {
   };
   put("modal_damping = 0.01\n", "root_bending_stiffness = 4000.0\nroot_torsion_stiffness = 2800.0\n");
   put("hinge = 0.8\n", "effectiveness = 0.7\neffectiveness_lag = 1.5\n");
-  put("name = \"y2\"\ny = 0.5\nx = 0.25\n", "delay_s = 0.006\n");
+  put("name = \"y2\"\ny = 0.5\nx = 0.25\n", "delay_s = 0.006\ndelay_spread_s = 0.003\n");
   put("terms = 5\n", "end_plate_height = 0.12\nblockage = 0.03\n"
                      "panels_chordwise = 10\npanels_spanwise = 30\nchordwise_spacing = \"cosine\"\n");
   t.replace(t.find("modal_damping = 0.01"), 20, "modal_damping = [0.004, 0.006, 0.004]");
@@ -103,7 +103,10 @@ void ExpectSameModel(const aeroelastic::WingModel& a, const aeroelastic::WingMod
   }
   ASSERT_EQ(a.structure.sensors.size(), b.structure.sensors.size());
   for (std::size_t i = 0; i < a.structure.sensors.size(); ++i)
+  for (std::size_t i = 0; i < a.structure.sensors.size(); ++i) {
     EXPECT_EQ(a.structure.sensors[i].delay_s, b.structure.sensors[i].delay_s);
+    EXPECT_EQ(a.structure.sensors[i].delay_spread_s, b.structure.sensors[i].delay_spread_s);
+  }
   EXPECT_EQ(a.structure.flap.has_value(), b.structure.flap.has_value());
   if (a.structure.flap && b.structure.flap) {
     EXPECT_EQ(a.structure.flap->effectiveness, b.structure.flap->effectiveness);
@@ -143,7 +146,8 @@ TEST(PhysicalEffectsFile, ReadsEveryEffectKey) {
   EXPECT_EQ(keys, (std::vector<std::string>{"structure.modal_damping", "structure.root_bending_stiffness",
                                             "structure.root_torsion_stiffness", "actuator.natural_frequency_hz",
                                             "actuator.damping_ratio", "actuator.delay_s", "flap.effectiveness",
-                                            "flap.effectiveness_lag", "sensors.y2.delay_s", "aero.end_plate_height",
+                                            "flap.effectiveness_lag", "sensors.y2.delay_s", "sensors.y2.delay_spread_s",
+                                            "aero.end_plate_height",
                                             "aero.blockage"}));
   // The paper's model has none.
   EXPECT_TRUE(aeroelastic::ActiveEffects(*ParseModel(kBase)).empty());
@@ -162,6 +166,7 @@ TEST(PhysicalEffectsFile, BadValuesAreNamedByKey) {
   ExpectErrorNaming(Replace(t, "effectiveness = 0.7", "effectiveness = -0.1"), "flap.effectiveness");
   ExpectErrorNaming(Replace(t, "effectiveness_lag = 1.5", "effectiveness_lag = -1"), "flap.effectiveness_lag");
   ExpectErrorNaming(Replace(t, "delay_s = 0.006", "delay_s = -0.006"), "sensors[1].delay_s");
+  ExpectErrorNaming(Replace(t, "delay_spread_s = 0.003", "delay_spread_s = -0.003"), "sensors[1].delay_spread_s");
   ExpectErrorNaming(Replace(t, "end_plate_height = 0.12", "end_plate_height = -0.1"), "aero.end_plate_height");
   ExpectErrorNaming(Replace(t, "blockage = 0.03", "blockage = -0.9"), "aero.blockage");
   ExpectErrorNaming(Replace(t, "natural_frequency_hz = 15.0", "natural_frequency_hz = 0"),

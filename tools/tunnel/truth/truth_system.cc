@@ -103,7 +103,7 @@ StatusOr<structure::WingStructure> TruthStructure(const structure::WingStructure
     w.flap->effectiveness = 1.0;
     w.flap->effectiveness_lag = 0.0;
   }
-  for (structure::Sensor& s : w.sensors) s.delay_s = 0.0;
+  for (structure::Sensor& s : w.sensors) s.delay_s = s.delay_spread_s = 0.0;
   w.elements = options.elements;
   w.modes = options.modes;
   for (structure::Station& s : w.stations) {
