@@ -151,6 +151,20 @@ Status RunDiagnose(const DiagnoseArgs& a, std::ostream& out, std::ostream& err) 
   } else if (a.window != "hann") {
     return InvalidArgument("--window \"" + a.window + "\": must be hann or none");
   }
+  if (a.aero_correction == "none") {
+    o.fit.aero_correction = diagnosis::AeroCorrectionForm::kNone;
+  } else if (a.aero_correction == "common") {
+    o.fit.aero_correction = diagnosis::AeroCorrectionForm::kCommon;
+  } else if (a.aero_correction == "per-mode") {
+    o.fit.aero_correction = diagnosis::AeroCorrectionForm::kPerMode;
+  } else if (a.aero_correction == "per-term") {
+    o.fit.aero_correction = diagnosis::AeroCorrectionForm::kPerTerm;
+  } else {
+    return InvalidArgument("--aero-correction \"" + a.aero_correction +
+                           "\": must be none, common, per-mode or per-term");
+  }
+  o.fit.aero_correction_degree = a.aero_correction_degree;
+  o.fit.aero_correction_flap_loads = !a.aero_correction_motion_only;
   o.data.averages = a.averages;
   if (a.averages == 0) {
     o.data.averages = 1;

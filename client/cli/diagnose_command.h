@@ -21,6 +21,9 @@ struct DiagnoseArgs {
   std::string write_model;
   std::string report;         ///< directory
   std::string window = "hann";
+  std::string aero_correction = "per-mode";
+  int aero_correction_degree = 1;
+  bool aero_correction_motion_only = false;
   int threads = 2;
 };
 

@@ -439,6 +439,13 @@ int main(int argc, char** argv) {
   diagnose->add_option("--write-model", diag.write_model, "Write the model with the selected effect(s) as TOML");
   diagnose->add_option("--report", diag.report, "Write a Markdown report with figures into this directory");
   diagnose->add_option("--window", diag.window, "Spectral window of the H1 estimate to model: hann (default) | none");
+  diagnose->add_option("--aero-correction", diag.aero_correction,
+                       "Smooth-in-k correction of the nominal aerodynamics fitted in every hypothesis: "
+                       "none | common | per-mode | per-term (default: per-mode)");
+  diagnose->add_option("--aero-correction-degree", diag.aero_correction_degree,
+                       "Polynomial degree in k of that correction (default 1)")->check(CLI::Range(0, 3));
+  diagnose->add_flag("--aero-correction-motion-only", diag.aero_correction_motion_only,
+                     "Correct only the motion-induced loads A, not the flap's own loads a");
   diagnose->add_option("--threads", diag.threads, "Threads for the candidate fits (default 2)")->check(CLI::Range(1, 64));
   try {
     app.parse(argc, argv);

@@ -48,44 +48,47 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
   EffectSpec s{e, {}, false, ""};
   switch (e) {
     case Effect::kEndPlates:
-      s.params = {{"height_m", 0.01 * c, 2.0 * c, 0.3 * c, true}};
+      s.params = {{"height_m", 0.01 * c, 2.0 * c, 0.3 * c, true, 0.01 * c}};
       s.rebuilds = true;
       s.signature = "a q-scaled change that collapses in reduced frequency, largest at the tip sensors";
       break;
     case Effect::kFlapEffectiveness:
-      s.params = {{"effectiveness", 0.3, 1.3, 0.85, false}, {"effectiveness_lag", 0.0, 3.0, 0.2, false}};
+      s.params = {{"effectiveness", 0.3, 1.3, 0.85, false, 1.0}, {"effectiveness_lag", 0.0, 3.0, 0.2, false, 0.0}};
       s.rebuilds = true;
       s.signature = "one common factor on every output that grows with q, poles unchanged";
       break;
     case Effect::kActuator:
-      s.params = {{"natural_frequency_hz", 3.0, 400.0, 30.0, true},
-                  {"damping_ratio", 0.1, 1.5, 0.7, false},
-                  {"delay_s", 0.0, 0.02, 0.0005, false}};
+      s.params = {{"natural_frequency_hz", 3.0, 400.0, 30.0, true, 400.0},
+                  {"damping_ratio", 0.1, 1.5, 0.7, false, 0.7},
+                  {"delay_s", 0.0, 0.02, 0.0005, false, 0.0}};
       s.signature = "one common complex factor on every output, a function of omega alike at every speed";
       break;
     case Effect::kSensorDelay:
-      s.params = {{"delay_s", 1e-5, 0.1, 0.003, true}};
-      s.signature = "phase lag linear in f, magnitude unchanged, the same at every speed";
+      s.params = {{"delay_s", 1e-5, 0.1, 0.003, true, 1e-5}, {"delay_spread_s", 0.0, 0.05, 0.001, false, 0.0}};
+      s.signature = "phase lag linear in f, magnitude unchanged (but for the spread's sinc), the same at every speed";
       break;
     case Effect::kStructuralDamping:
       for (int j = 0; j < model.structure.modes; ++j) {
         const double z = std::max(model.structure.ModalDamping(j), 1e-4);
-        s.params.push_back({"zeta_" + std::to_string(j + 1), 0.1 * z, 30.0 * z, z, true});
+        s.params.push_back({"zeta_" + std::to_string(j + 1), 0.1 * z, 30.0 * z, z, true, z});
       }
       s.signature = "peak heights and widths change per mode, peak frequencies stay";
       break;
     case Effect::kAddedMass:
-      s.params = {{"mass_kg", 0.002, 0.4, 0.03, true}, {"y_m", 0.3 * L, L, 0.8 * L, false}, {"x_m", 0.0, c, 0.5 * c, false}};
+      s.params = {{"mass_kg", 0.002, 0.4, 0.03, true, 0.002},
+                  {"y_m", 0.3 * L, L, 0.8 * L, false, 0.8 * L},
+                  {"x_m", 0.0, c, 0.5 * c, false, 0.5 * c}};
       s.rebuilds = true;
       s.signature = "in-vacuum frequencies lower at every speed (a function of omega)";
       break;
     case Effect::kRootFlexibility:
-      s.params = {{"root_bending_stiffness", 20.0, 1e6, 3000.0, true}, {"root_torsion_stiffness", 20.0, 1e6, 3000.0, true}};
+      s.params = {{"root_bending_stiffness", 20.0, 1e6, 3000.0, true, 1e6},
+                  {"root_torsion_stiffness", 20.0, 1e6, 3000.0, true, 1e6}};
       s.rebuilds = true;
       s.signature = "frequencies lower at every speed, the bending/torsion modes most";
       break;
     case Effect::kWallBlockage:
-      s.params = {{"blockage", -0.05, 0.5, 0.05, false}};
+      s.params = {{"blockage", -0.05, 0.5, 0.05, false, 0.0}};
       s.signature = "the response of a higher airspeed: q up, k down, uniform on all outputs";
       break;
   }
@@ -113,7 +116,10 @@ Status ApplyEffect(Effect e, const std::vector<double>& v, aeroelastic::WingMode
       break;
     }
     case Effect::kSensorDelay:
-      for (auto& s : m->structure.sensors) s.delay_s = v[0];
+      for (auto& s : m->structure.sensors) {
+        s.delay_s = v[0];
+        s.delay_spread_s = v[1];
+      }
       break;
     case Effect::kStructuralDamping: m->structure.modal_damping = v; break;
     case Effect::kAddedMass: m->structure.point_masses.push_back({v[1], v[2], v[0], 0.0}); break;

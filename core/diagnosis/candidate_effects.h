@@ -34,6 +34,9 @@ struct ParamSpec {
   std::string name;  ///< e.g. "natural_frequency_hz"
   double lo = 0.0, hi = 0.0, start = 0.0;
   bool log = false;
+  /// Where the effect vanishes or is weakest in range (the nominal model's value):
+  /// one of the fit's starts, so that a hypothesis never starts worse than `none`.
+  double null_value = 0.0;
 };
 
 struct EffectSpec {

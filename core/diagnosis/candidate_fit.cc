@@ -21,11 +21,14 @@ std::vector<double> EffectiveSigma(const DataSet& data, double eps) {
 namespace {
 
 // The fit variables x: per effect parameter its value or ln(value), then the
-// M frequency factors.
+// M frequency factors, then Re and Im of the aerodynamic correction's c (row-major).
 struct Layout {
   std::vector<EffectSpec> specs;
   int n_effect = 0, n_modes = 0;
-  int size() const { return n_effect + n_modes; }
+  int correction_rows = 0, correction_cols = 0;
+  int n_correction() const { return 2 * correction_rows * correction_cols; }
+  int first_correction() const { return n_effect + n_modes; }
+  int size() const { return n_effect + n_modes + n_correction(); }
 };
 
 class HypothesisProblem {
@@ -37,6 +40,13 @@ class HypothesisProblem {
       layout_.n_effect += static_cast<int>(layout_.specs.back().params.size());
     }
     layout_.n_modes = fm.nominal_system().system.num_modes();
+    if (o.aero_correction != AeroCorrectionForm::kNone) {
+      on_terms_ = o.aero_correction == AeroCorrectionForm::kPerTerm && fm.circulation_terms() > 0;
+      layout_.correction_rows = o.aero_correction == AeroCorrectionForm::kCommon ? 1
+                                : on_terms_                                   ? fm.circulation_terms()
+                                                                              : layout_.n_modes;
+      layout_.correction_cols = std::max(0, o.aero_correction_degree) + 1;
+    }
     const DataSet& d = fm.data();
     train_.resize(d.num_speeds());
     hold_.resize(d.num_speeds());
@@ -49,7 +59,9 @@ class HypothesisProblem {
   }
 
   const Layout& layout() const { return layout_; }
-  int num_residuals() const { return 2 * static_cast<int>(train_points_.size()) + layout_.n_modes; }
+  int num_residuals() const {
+    return 2 * static_cast<int>(train_points_.size()) + layout_.n_modes + layout_.n_correction();
+  }
   int evaluations() const { return evaluations_; }
 
   std::vector<std::vector<double>> Values(const double* x) const {
@@ -66,6 +78,18 @@ class HypothesisProblem {
   }
   Eigen::VectorXd Factors(const double* x) const {
     return Eigen::Map<const Eigen::VectorXd>(x + layout_.n_effect, layout_.n_modes);
+  }
+  AeroCorrection Correction(const double* x) const {
+    AeroCorrection c;
+    if (layout_.n_correction() == 0) return c;
+    c.k_ref = fm_.correction_k_ref();
+    c.on_terms = on_terms_;
+    c.flap_loads = o_.aero_correction_flap_loads;
+    c.c.resize(layout_.correction_rows, layout_.correction_cols);
+    const double* p = x + layout_.first_correction();
+    for (int r = 0; r < layout_.correction_rows; ++r)
+      for (int j = 0; j < layout_.correction_cols; ++j, p += 2) c.c(r, j) = {p[0], p[1]};
+    return c;
   }
 
   // The system for the effect part of x, rebuilt only when that part changes.
@@ -88,11 +112,33 @@ class HypothesisProblem {
 
   // Residuals: sqrt(2) Re/Im(g_d - g_m)/sigma_eff per training point, so that
   // 1/2 sum r^2 = chi^2; then (factor - 1)/sigma_p per mode.
-  bool Residuals(const double* x, double* r) const {
+  // With `jacobian` (row-major, num_residuals x layout.size()): also the nuisance
+  // columns, analytically (ForwardModel::Predict's d_nuisance); effect columns untouched.
+  bool Residuals(const double* x, double* r, double* jacobian = nullptr) const {
     ++evaluations_;
     auto sys = System(x);
     if (!sys.ok()) return false;
-    if (!fm_.Predict(**sys, Factors(x), train_, &pred_, true, Samples()).ok()) return false;
+    const AeroCorrection corr = Correction(x);
+    Eigen::MatrixXcd dn;
+    if (!fm_.Predict(**sys, Factors(x), train_, &pred_, true, Samples(), &corr, jacobian ? &dn : nullptr).ok())
+      return false;
+    if (jacobian) {
+      const int n = layout_.size(), n0 = layout_.n_effect, nn = layout_.n_modes + layout_.n_correction();
+      int row = 0;
+      for (int p : train_points_) {
+        const double s = -std::sqrt(2.0) / sigma_[p];
+        for (int c = 0; c < nn; ++c) {
+          jacobian[row * n + n0 + c] = s * dn(p, c).real();
+          jacobian[(row + 1) * n + n0 + c] = s * dn(p, c).imag();
+        }
+        row += 2;
+      }
+      for (int j = 0; j < nn; ++j) {
+        for (int c = 0; c < nn; ++c) jacobian[(row + j) * n + n0 + c] = 0.0;
+        jacobian[(row + j) * n + n0 + j] =
+            1.0 / (j < layout_.n_modes ? o_.omega_prior_sigma : o_.aero_correction_prior_sigma);
+      }
+    }
     const DataSet& d = fm_.data();
     int k = 0;
     for (int p : train_points_) {
@@ -101,6 +147,8 @@ class HypothesisProblem {
       r[k++] = e.imag();
     }
     for (int j = 0; j < layout_.n_modes; ++j) r[k++] = (x[layout_.n_effect + j] - 1.0) / o_.omega_prior_sigma;
+    for (int j = 0; j < layout_.n_correction(); ++j)
+      r[k++] = x[layout_.first_correction() + j] / o_.aero_correction_prior_sigma;
     for (int i = 0; i < k; ++i)
       if (!std::isfinite(r[i])) return false;
     return true;
@@ -118,7 +166,8 @@ class HypothesisProblem {
   Status Score(const double* x, FitResult* out) const {
     AEROMU_ASSIGN_OR_RETURN(const aeroelastic::AeroelasticSystem* sys, System(x));
     std::vector<bool> all(fm_.data().num_speeds(), true);
-    AEROMU_RETURN_IF_ERROR(fm_.Predict(*sys, Factors(x), all, &out->prediction, true, Samples()));
+    out->aero_correction = Correction(x);
+    AEROMU_RETURN_IF_ERROR(fm_.Predict(*sys, Factors(x), all, &out->prediction, true, Samples(), &out->aero_correction));
     const DataSet& d = fm_.data();
     out->chi2_train = out->chi2_holdout = 0.0;
     for (int p : train_points_) out->chi2_train += std::norm(d.points[p].g - out->prediction[p]) / (sigma_[p] * sigma_[p]);
@@ -126,6 +175,8 @@ class HypothesisProblem {
     out->prior_cost = 0.0;
     for (int j = 0; j < layout_.n_modes; ++j)
       out->prior_cost += 0.5 * std::pow((x[layout_.n_effect + j] - 1.0) / o_.omega_prior_sigma, 2);
+    for (int j = 0; j < layout_.n_correction(); ++j)
+      out->prior_cost += 0.5 * std::pow(x[layout_.first_correction() + j] / o_.aero_correction_prior_sigma, 2);
     out->n_train = static_cast<int>(train_points_.size());
     out->n_holdout = static_cast<int>(hold_points_.size());
     return Status::Ok();
@@ -140,6 +191,10 @@ class HypothesisProblem {
     for (int j = 0; j < layout_.n_modes; ++j) {
       lo->push_back(1.0 - o_.omega_bound);
       hi->push_back(1.0 + o_.omega_bound);
+    }
+    for (int j = 0; j < layout_.n_correction(); ++j) {
+      lo->push_back(-o_.aero_correction_bound);
+      hi->push_back(o_.aero_correction_bound);
     }
   }
 
@@ -157,10 +212,11 @@ class HypothesisProblem {
   mutable bool cached_ = false;
   mutable AeroSamples samples_;
   mutable int evaluations_ = 0;
+  bool on_terms_ = false;
 };
 
-// Forward differences inside the bounds; the frequency-factor columns reuse the
-// system of the effect part (no rebuild).
+// The Jacobian: forward differences inside the bounds for the effect columns,
+// the nuisance columns (frequency factors, correction) analytically.
 class FdCost : public ceres::CostFunction {
  public:
   FdCost(const HypothesisProblem& p, std::vector<double> lo, std::vector<double> hi)
@@ -171,12 +227,14 @@ class FdCost : public ceres::CostFunction {
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
     const int n = p_.layout().size(), m = num_residuals();
     std::vector<double> x(parameters[0], parameters[0] + n);
-    if (!p_.Residuals(x.data(), residuals)) return false;
-    if (!jacobians || !jacobians[0]) return true;
-    // Effect columns first, the factors last, so the system is rebuilt once per effect column.
+    const bool want = jacobians && jacobians[0];
+    // The nuisance columns analytically, with the residuals; the effect columns by
+    // forward differences (a rebuild each for effects that change modes or tables).
+    if (!p_.Residuals(x.data(), residuals, want ? jacobians[0] : nullptr)) return false;
+    if (!want) return true;
     std::vector<double> r(m);
-    for (int k = 0; k < n; ++k) {
-      double h = (k < p_.layout().n_effect ? 1e-4 : 1e-6) * std::max(1.0, std::abs(x[k]));
+    for (int k = 0; k < p_.layout().n_effect; ++k) {
+      double h = 1e-4 * std::max(1.0, std::abs(x[k]));
       if (x[k] + h > hi_[k]) h = -h;
       std::vector<double> xp = x;
       xp[k] += h;
@@ -211,21 +269,56 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
       double v = (e < o.start.size() && k < o.start[e].size()) ? o.start[e][k] : p.start;
       x0.push_back(p.log ? std::log(v) : v);
     }
-  for (int j = 0; j < L.n_modes; ++j) x0.push_back(1.0);
+  for (int j = 0; j < L.n_modes; ++j)
+    x0.push_back(o.start_omega_factors.size() == L.n_modes ? o.start_omega_factors(j) : 1.0);
+  const bool warm = o.start_correction.c.rows() == L.correction_rows &&
+                    o.start_correction.c.cols() == L.correction_cols;
+  for (int r = 0; r < L.correction_rows; ++r)
+    for (int j = 0; j < L.correction_cols; ++j) {
+      x0.push_back(warm ? o.start_correction.c(r, j).real() : 0.0);
+      x0.push_back(warm ? o.start_correction.c(r, j).imag() : 0.0);
+    }
   x0 = Clamp(x0, lo, hi);
   std::vector<double> best = x0;
   double best_cost = prob.Cost(x0.data());
+  {
+    std::vector<double> xn = x0;
+    int k = 0;
+    for (const EffectSpec& s : L.specs)
+      for (const ParamSpec& p : s.params) xn[k++] = p.log ? std::log(p.null_value) : p.null_value;
+    xn = Clamp(xn, lo, hi);
+    const double c = prob.Cost(xn.data());
+    if (c < best_cost) {
+      best_cost = c;
+      best = xn;
+    }
+  }
   if (o.start.empty()) {
+    // A scan of the first parameter, where the effect's size lives. The root springs
+    // are scanned together (a compliant clamp softens bending and torsion alike);
+    // an added mass over mass x span station (its place decides which modes move).
+    auto cost_at = [&](const std::vector<double>& x) {
+      const double c = prob.Cost(x.data());
+      if (c < best_cost) {
+        best_cost = c;
+        best = x;
+      }
+    };
     int k = 0;
     for (const EffectSpec& s : L.specs) {
-      const int scan = s.rebuilds ? 3 : 9;
+      const int scan = s.rebuilds ? (s.effect == Effect::kRootFlexibility ? 7 : 3) : 9;
+      const std::vector<double> from = best;
       for (int i = 0; i < scan; ++i) {
-        std::vector<double> x = best;
+        std::vector<double> x = from;
         x[k] = lo[k] + (hi[k] - lo[k]) * (i + 0.5) / scan;
-        const double c = prob.Cost(x.data());
-        if (c < best_cost) {
-          best_cost = c;
-          best = x;
+        if (s.effect == Effect::kRootFlexibility) x[k + 1] = lo[k + 1] + (hi[k + 1] - lo[k + 1]) * (i + 0.5) / scan;
+        if (s.effect == Effect::kAddedMass) {
+          for (int j = 0; j < 3; ++j) {
+            x[k + 1] = lo[k + 1] + (hi[k + 1] - lo[k + 1]) * (j + 0.5) / 3;
+            cost_at(x);
+          }
+        } else {
+          cost_at(x);
         }
       }
       k += static_cast<int>(s.params.size());

@@ -16,15 +16,31 @@
 
 namespace aeromu::diagnosis {
 
+/// Rows of the aerodynamic correction (forward_model.h, AeroCorrection).
+/// kPerTerm needs the lifting line's decomposition and falls back to kPerMode without it.
+enum class AeroCorrectionForm { kNone, kCommon, kPerMode, kPerTerm };
+
 struct FitOptions {
   double model_error_relative = 0.03;  ///< eps of sigma_eff.
+  /// The smooth-in-k aerodynamic correction fitted inside every hypothesis, `none`
+  /// included: its form, polynomial degree in k / k_ref, bound on |Re c|, |Im c|
+  /// and the std. dev. of its Gaussian prior.
+  AeroCorrectionForm aero_correction = AeroCorrectionForm::kPerMode;
+  int aero_correction_degree = 1;
+  double aero_correction_bound = 0.3;
+  double aero_correction_prior_sigma = 0.1;
+  bool aero_correction_flap_loads = true;  ///< Also on the flap's loads a (AeroCorrection).
   double omega_prior_sigma = 0.005;    ///< Std. dev. of the per-mode frequency factor.
-  double omega_bound = 0.03;           ///< |factor - 1| <= this.
+  double omega_bound = 0.015;          ///< |factor - 1| <= this (a GVT-identified frequency).
   int max_iterations = 20;
-  int max_iterations_rebuild = 6;  ///< For effects that rebuild the modes or the table.
+  int max_iterations_rebuild = 10;  ///< For effects that rebuild the modes or the table.
   /// Starting values per effect (physical, SpecFor order); empty = the spec's starts
   /// and a coarse scan of the first parameter.
   std::vector<std::vector<double>> start;
+  /// Starting frequency factors and aerodynamic correction (e.g. the `none` fit's),
+  /// so that a hypothesis that contains `none` starts no worse; empty = 1 and 0.
+  Eigen::VectorXd start_omega_factors;
+  AeroCorrection start_correction;
 };
 
 struct FitResult {
@@ -32,9 +48,10 @@ struct FitResult {
   std::vector<std::vector<double>> values;  ///< Physical values per effect.
   std::vector<std::vector<std::pair<double, double>>> intervals;  ///< 95 % per value.
   Eigen::VectorXd omega_factors;
+  AeroCorrection aero_correction;
   double chi2_train = 0.0;    ///< sum over training points, sigma_eff.
   double chi2_holdout = 0.0;  ///< sum over held-out points, sigma_eff.
-  double prior_cost = 0.0;    ///< 1/2 sum ((factor - 1)/sigma_p)^2.
+  double prior_cost = 0.0;    ///< 1/2 sum ((factor - 1)/sigma_p)^2 + the correction's prior.
   int n_train = 0, n_holdout = 0;  ///< Complex points.
   int n_params = 0;                ///< Effect parameters (the nuisance not counted).
   int evaluations = 0;

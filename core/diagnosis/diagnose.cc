@@ -88,6 +88,15 @@ std::optional<double> AlphaRequired(const aeroelastic::AeroelasticSystem& s, con
   return r->alpha_required;
 }
 
+double Threshold(const DiagnosisOptions& o, const Hypothesis& h) {
+  double d = 0.0;
+  for (Effect e : h.effects) {
+    const auto i = static_cast<std::size_t>(e);
+    d += o.effect_threshold + (i < o.effect_threshold_extra.size() ? o.effect_threshold_extra[i] : 0.0);
+  }
+  return d;
+}
+
 void ForEach(const aero::ParallelFor& pf, int n, const std::function<void(int)>& body) {
   if (pf) {
     pf(n, body);
@@ -105,7 +114,9 @@ StatusOr<DiagnosisResult> Diagnose(const aeroelastic::WingModel& model, const st
   for (const auto& s : model.structure.sensors) sensors.push_back(s.name);
   AEROMU_ASSIGN_OR_RETURN(res.data, BuildDataSet(rows, sensors, o.data, source));
   const DataSet& d = res.data;
-  AEROMU_ASSIGN_OR_RETURN(const ForwardModel fm, ForwardModel::Create(model, d, o.forward));
+  ForwardOptions fwd = o.forward;
+  fwd.sample_decomposition = fwd.sample_decomposition || o.fit.aero_correction == AeroCorrectionForm::kPerTerm;
+  AEROMU_ASSIGN_OR_RETURN(const ForwardModel fm, ForwardModel::Create(model, d, fwd));
   res.model_name = model.name;
   res.theory = aero::TheoryName(o.forward.theory ? *o.forward.theory : model.aero.theory);
   res.measured_flutter = o.measured_flutter;
@@ -121,23 +132,27 @@ StatusOr<DiagnosisResult> Diagnose(const aeroelastic::WingModel& model, const st
   res.signatures = ComputeSignatures(d, windowed, nominal.b_ref);
 
   // WHICH: none and every single candidate.
-  std::vector<Hypothesis> singles = {Hypothesis{}};
+  // `none` first: every other hypothesis starts from its nuisance (frequency
+  // factors, aerodynamic correction), so that it cannot end worse than `none`.
+  std::vector<FitResult> done;
+  {
+    AEROMU_ASSIGN_OR_RETURN(FitResult none, FitHypothesis(fm, Hypothesis{}, o.fit));
+    done.push_back(std::move(none));
+  }
+  FitOptions warm = o.fit;
+  warm.start_omega_factors = done[0].omega_factors;
+  warm.start_correction = done[0].aero_correction;
+  std::vector<Hypothesis> singles;
   for (Effect e : o.candidates) singles.push_back(Hypothesis{{e}});
   std::vector<StatusOr<FitResult>> fits(singles.size(), Status(StatusCode::kInternal, "not run"));
   ForEach(o.parallel_for, static_cast<int>(singles.size()),
-          [&](int i) { fits[i] = FitHypothesis(fm, singles[i], o.fit); });
-  std::vector<FitResult> done;
-  for (auto& f : fits) {
-    if (!f.ok()) {
-      if (done.empty() && &f == &fits[0]) return f.status();  // `none` must fit
-      continue;
-    }
-    done.push_back(std::move(*f));
-  }
+          [&](int i) { fits[i] = FitHypothesis(fm, singles[i], warm); });
+  for (auto& f : fits)
+    if (f.ok()) done.push_back(std::move(*f));
   const int n_all = done[0].n_train + done[0].n_holdout;
   auto score = [&](const FitResult& f) {
     return std::log((f.chi2_train + f.chi2_holdout) / n_all) + f.n_params * o.param_penalty +
-           o.effect_threshold * static_cast<double>(f.hypothesis.effects.size());
+           Threshold(o, f.hypothesis);
   };
   // Pairs of the best single with the runners-up, started from the singles' values.
   {
@@ -150,7 +165,7 @@ StatusOr<DiagnosisResult> Diagnose(const aeroelastic::WingModel& model, const st
     ForEach(o.parallel_for, static_cast<int>(pairs.size()), [&](int i) {
       const FitResult& a = done[pairs[i].first];
       const FitResult& b = done[pairs[i].second];
-      FitOptions fo = o.fit;
+      FitOptions fo = warm;
       fo.start = {a.values[0], b.values[0]};
       pf[i] = FitHypothesis(fm, Hypothesis{{a.hypothesis.effects[0], b.hypothesis.effects[0]}}, fo);
     });

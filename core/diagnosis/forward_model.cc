@@ -20,6 +20,16 @@ std::string Hypothesis::Name() const {
   return s;
 }
 
+std::complex<double> AeroCorrection::Factor(int row, double k) const {
+  if (empty()) return 1.0;
+  const int r = c.rows() == 1 ? 0 : row;
+  if (r >= c.rows()) return 1.0;  // e.g. the end plate's extra circulation term
+  std::complex<double> f = 1.0;
+  double p = 1.0;
+  for (Eigen::Index j = 0; j < c.cols(); ++j, p *= k / k_ref) f += c(r, j) * p;
+  return f;
+}
+
 namespace {
 
 // |W(x)|^2 of the Hann window, x = nu T: W ~ sinc(x) / (1 - x^2).
@@ -116,6 +126,9 @@ StatusOr<aeroelastic::AeroelasticSystem> ForwardModel::FitBuild(const aeroelasti
   s.sensor_delay_s = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.structure.sensors.size()));
   for (std::size_t j = 0; j < model.structure.sensors.size(); ++j)
     s.sensor_delay_s(static_cast<Eigen::Index>(j)) = model.structure.sensors[j].delay_s;
+  s.sensor_delay_spread_s = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.structure.sensors.size()));
+  for (std::size_t j = 0; j < model.structure.sensors.size(); ++j)
+    s.sensor_delay_spread_s(static_cast<Eigen::Index>(j)) = model.structure.sensors[j].delay_spread_s;
   s.f = modal.f;
   s.C = modal.C;
   s.sensor_names = modal.sensor_names;
@@ -157,6 +170,7 @@ StatusOr<aeroelastic::AeroelasticSystem> ForwardModel::SystemWith(
       }
       case Effect::kSensorDelay:
         s.sensor_delay_s = Eigen::VectorXd::Constant(s.C.rows(), v[0]);
+        s.sensor_delay_spread_s = Eigen::VectorXd::Constant(s.C.rows(), v[1]);
         break;
       case Effect::kStructuralDamping:
         s.zeta = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()))
@@ -172,6 +186,12 @@ StatusOr<aeroelastic::AeroelasticSystem> ForwardModel::SystemWith(
   return s;
 }
 
+int ForwardModel::circulation_terms() const {
+  if (!fit_base_->decomposition) return 0;
+  auto d = fit_base_->decomposition(0.5 * fit_k_max_);
+  return d.ok() ? d->num_terms() : 0;
+}
+
 bool ForwardModel::KeepsAerodynamics(const Hypothesis& h) const {
   if (NeedsRebuild(h, nominal_)) return false;
   return std::none_of(h.effects.begin(), h.effects.end(), [](Effect e) { return e == Effect::kWallBlockage; });
@@ -185,8 +205,14 @@ StatusOr<AeroSamples> ForwardModel::Sample(const aeroelastic::AeroelasticSystem&
     if (!use_speed[i]) continue;
     const double u = data_->speeds_m_s[i];
     for (double f : grids_[i].fine_hz) {
-      AEROMU_ASSIGN_OR_RETURN(aero::GeneralizedForces g, s.aero(2.0 * std::numbers::pi * f * s.b_ref / u));
+      const double k = 2.0 * std::numbers::pi * f * s.b_ref / u;
+      AEROMU_ASSIGN_OR_RETURN(aero::GeneralizedForces g, s.aero(k));
       a.at[i].push_back(std::move(g));
+      if (s.decomposition && options_.sample_decomposition) {
+        AEROMU_ASSIGN_OR_RETURN(aero::CirculationDecomposition c, s.decomposition(k));
+        a.decomposition.resize(grids_.size());
+        a.decomposition[i].push_back(std::move(c));
+      }
     }
   }
   return a;
@@ -194,11 +220,20 @@ StatusOr<AeroSamples> ForwardModel::Sample(const aeroelastic::AeroelasticSystem&
 
 Status ForwardModel::Predict(const aeroelastic::AeroelasticSystem& system, const Eigen::VectorXd& omega_factors,
                              const std::vector<bool>& use_speed, std::vector<std::complex<double>>* out,
-                             bool window, const AeroSamples* samples) const {
+                             bool window, const AeroSamples* samples, const AeroCorrection* correction,
+                             Eigen::MatrixXcd* d_nuisance) const {
   const DataSet& d = *data_;
   out->resize(d.points.size());
   aeroelastic::AeroelasticSystem s = system;
-  if (omega_factors.size() == s.Omega.size()) s.Omega = s.Omega.cwiseProduct(omega_factors);
+  const bool scaled = omega_factors.size() == s.Omega.size();
+  if (scaled) s.Omega = s.Omega.cwiseProduct(omega_factors);
+  const bool corrected = correction && !correction->empty();
+  const int Mn = s.num_modes();
+  const int n_corr = corrected ? static_cast<int>(2 * correction->c.size()) : 0;
+  if (d_nuisance) {
+    if (!samples || !window) return FailedPrecondition("nuisance derivatives need the sampled aerodynamics of the fits");
+    d_nuisance->setZero(static_cast<Eigen::Index>(d.points.size()), Mn + n_corr);
+  }
   std::vector<int> row_index(d.sensor_names.size(), -1);
   for (std::size_t r = 0; r < d.sensor_rows.size(); ++r) row_index[d.sensor_rows[r]] = static_cast<int>(r);
   for (int i = 0; i < d.num_speeds(); ++i) {
@@ -220,20 +255,91 @@ Status ForwardModel::Predict(const aeroelastic::AeroelasticSystem& system, const
       const Eigen::VectorXd zeta = s.ZetaVector();
       frf.g.resize(C.rows(), static_cast<Eigen::Index>(g.fine_hz.size()));
       Eigen::MatrixXcd Q(M, M);
+      // Per fine point, d y / d nuisance (sensors x columns), if asked for.
+      std::vector<Eigen::MatrixXcd> dy;
+      if (d_nuisance) dy.resize(g.fine_hz.size());
       for (std::size_t j = 0; j < g.fine_hz.size(); ++j) {
         const double w = 2.0 * std::numbers::pi * g.fine_hz[j];
         const aero::GeneralizedForces& a = samples->at[i][j];
-        Q = -q * a.A;
+        Eigen::VectorXcd rhs = -w * w * s.f.cast<std::complex<double>>();
+        if (correction && !correction->empty() && correction->on_terms) {
+          if (samples->decomposition.size() <= static_cast<std::size_t>(i) || samples->decomposition[i].size() <= j)
+            return FailedPrecondition("an aerodynamic correction on circulation terms needs the lifting line");
+          const aero::CirculationDecomposition& dc = samples->decomposition[i][j];
+          Eigen::MatrixXcd V = dc.V;
+          for (Eigen::Index n = 0; n < V.cols(); ++n) V.col(n) *= correction->Factor(static_cast<int>(n), dc.k);
+          Q = -q * (dc.A0 + V * dc.gamma.topRows(M).transpose());
+          rhs += q * (correction->flap_loads ? Eigen::VectorXcd(dc.a0 + V * dc.gamma.row(M).transpose()) : a.a);
+        } else if (correction && !correction->empty()) {
+          for (int m = 0; m < M; ++m) {
+            const std::complex<double> c = correction->Factor(m, a.k);
+            Q.row(m) = (-q * c) * a.A.row(m);
+            rhs(m) += q * (correction->flap_loads ? c : 1.0) * a.a(m);
+          }
+        } else {
+          Q = -q * a.A;
+          rhs += q * a.a;
+        }
         for (int m = 0; m < M; ++m)
           Q(m, m) += -w * w + s.Omega(m) * s.Omega(m) + std::complex<double>(0.0, 2.0 * zeta(m) * s.Omega(m) * w);
-        const Eigen::VectorXcd rhs = -w * w * s.f.cast<std::complex<double>>() + q * a.a;
-        const Eigen::VectorXcd eta = Q.partialPivLu().solve(rhs);
+        const Eigen::PartialPivLU<Eigen::MatrixXcd> lu = Q.partialPivLu();
+        const Eigen::VectorXcd eta = lu.solve(rhs);
         const std::complex<double> in = s.InputFactor(w);
         const Eigen::VectorXcd y = C.cast<std::complex<double>>() * eta;
-        for (Eigen::Index r = 0; r < C.rows(); ++r)
-          frf.g(r, static_cast<Eigen::Index>(j)) = s.OutputFactor(d.sensor_rows[r], w) * in * y(r);
+        Eigen::VectorXcd out_factor(C.rows());
+        for (Eigen::Index r = 0; r < C.rows(); ++r) {
+          out_factor(r) = s.OutputFactor(d.sensor_rows[r], w) * in;
+          frf.g(r, static_cast<Eigen::Index>(j)) = out_factor(r) * y(r);
+        }
+        if (d_nuisance) {
+          // Columns of d eta: frequency factors, then the correction's (Re, Im) pairs.
+          const Eigen::MatrixXcd Qi = lu.inverse();
+          Eigen::MatrixXcd deta(M, Mn + n_corr);
+          for (int m = 0; m < M; ++m) {
+            const double phi = scaled ? omega_factors(m) : 1.0;
+            const std::complex<double> dQ(2.0 * s.Omega(m) * s.Omega(m) / phi, 2.0 * zeta(m) * s.Omega(m) * w / phi);
+            deta.col(m) = -Qi.col(m) * (dQ * eta(m));
+          }
+          if (corrected) {
+            const aero::GeneralizedForces& a = samples->at[i][j];
+            const bool fl = correction->flap_loads;
+            const int cols = static_cast<int>(correction->c.cols());
+            int col = M;
+            for (int r = 0; r < static_cast<int>(correction->c.rows()); ++r) {
+              Eigen::VectorXcd base;  // d eta for a unit real change of c(r, 0)
+              if (correction->on_terms) {
+                const aero::CirculationDecomposition& dc = samples->decomposition[i][j];
+                const std::complex<double> s_r =
+                    (dc.gamma.col(r).head(M).transpose() * eta)(0) + (fl ? dc.gamma(M, r) : std::complex<double>(0.0));
+                base = Qi * dc.V.col(r) * (q * s_r);
+              } else if (correction->c.rows() == 1) {
+                const Eigen::VectorXcd flap = fl ? a.a : Eigen::VectorXcd(Eigen::VectorXcd::Zero(M));
+                base = Qi * (q * (flap + a.A * eta));
+              } else {
+                base = Qi.col(r) * (q * ((fl ? a.a(r) : 0.0) + (a.A.row(r) * eta)(0)));
+              }
+              const double kk = correction->on_terms ? samples->decomposition[i][j].k : a.k;
+              double p = 1.0;
+              for (int jj = 0; jj < cols; ++jj, p *= kk / correction->k_ref) {
+                deta.col(col++) = base * p;
+                deta.col(col++) = base * std::complex<double>(0.0, p);
+              }
+            }
+          }
+          dy[j] = (out_factor.asDiagonal() * C.cast<std::complex<double>>()) * deta;
+        }
       }
+      if (d_nuisance)
+        for (int p : points_of_speed_[i]) {
+          const DataPoint& dp = d.points[p];
+          const int r = row_index[dp.sensor_row];
+          const int j0 = g.first[dp.line];
+          for (std::size_t m = 0; m < g.weights.size(); ++m)
+            d_nuisance->row(p) += g.weights[m] * dy[j0 + static_cast<int>(m)].row(r);
+        }
     } else {
+      if (correction && !correction->empty())
+        return FailedPrecondition("the aerodynamic correction needs the sampled aerodynamics of the fits");
       AEROMU_ASSIGN_OR_RETURN(frf, aeroelastic::ComputeFrf(s, d.speeds_m_s[i], g.fine_hz, d.sensor_rows));
     }
     for (int p : points_of_speed_[i]) {

@@ -33,6 +33,28 @@ struct ForwardOptions {
   /// The fits' aerodynamic table: this many points up to the data's largest k
   /// (the models' own tables also reach the p-k start k; docs/diagnosis.md).
   int fit_k_points = 10;
+  /// Also sample the lifting line's Eqs. (6)-(7) decomposition (for a correction on terms).
+  bool sample_decomposition = false;
+};
+
+/// A smooth-in-k correction of the nominal aerodynamics, a nuisance inside every
+/// hypothesis (the role of the paper's gamma-uncertainty, Eq. (8)), with factors
+///   f_r(k) = 1 + sum_j c(r, j) (k / k_ref)^j,
+/// so that the nominal theory's own error against the real flow (lifting line vs a
+/// lifting surface: lift slope, tip loss, lift deficiency) is not blamed on an effect.
+/// On terms (lifting line), r = n: every circulation coefficient gamma_mn of
+/// Eqs. (6)-(7) times f_n(k), a correction of the spanwise circulation's shape.
+/// On modes, r = m: the generalised force on mode m, row m of A (and of a with
+/// flap_loads) of Eq. (1), times f_m(k) (one common row: r = 0 for all). Without
+/// flap_loads the flap's own loads are left to the flap-effectiveness candidate.
+struct AeroCorrection {
+  Eigen::MatrixXcd c;   ///< rows (1, M or N) x (degree + 1); empty = no correction.
+  double k_ref = 1.0;
+  bool on_terms = false;
+  bool flap_loads = true;
+  bool empty() const { return c.size() == 0; }
+  /// The factor on row r at reduced frequency k.
+  std::complex<double> Factor(int r, double k) const;
 };
 
 /// The aerodynamics of one system sampled at every frequency a Predict evaluates
@@ -40,6 +62,8 @@ struct ForwardOptions {
 /// so fits that change damping, servo, latency or frequencies reuse them.
 struct AeroSamples {
   std::vector<std::vector<aero::GeneralizedForces>> at;
+  /// The same points' Eqs. (6)-(7) decomposition (lifting line; empty otherwise).
+  std::vector<std::vector<aero::CirculationDecomposition>> decomposition;
 };
 
 class ForwardModel {
@@ -69,11 +93,20 @@ class ForwardModel {
   /// model's FRF at the lines themselves, as `aeromu frf` gives it.
   Status Predict(const aeroelastic::AeroelasticSystem& system, const Eigen::VectorXd& omega_factors,
                  const std::vector<bool>& use_speed, std::vector<std::complex<double>>* out,
-                 bool window = true, const AeroSamples* samples = nullptr) const;
+                 bool window = true, const AeroSamples* samples = nullptr,
+                 const AeroCorrection* correction = nullptr, Eigen::MatrixXcd* d_nuisance = nullptr) const;
+  /// With `d_nuisance` (sampled aerodynamics only): also the derivatives of every
+  /// prediction (rows: data points of the used speeds) with respect to the fits'
+  /// nuisance, columns [frequency factor of mode 0..M-1, then Re c(r, j), Im c(r, j)
+  /// of the correction, r-major], from the factorised Q: d eta = Q^{-1} (d rhs - dQ eta).
+  /// k_ref of the fits' aerodynamic correction: the data's largest reduced frequency.
+  double correction_k_ref() const { return fit_k_max_; }
   /// The aerodynamics of `system` at the windowed grid of the speeds with use_speed[i].
   StatusOr<AeroSamples> Sample(const aeroelastic::AeroelasticSystem& system, const std::vector<bool>& use_speed) const;
   /// Samples of the fits' nominal system at every speed.
   const AeroSamples& fit_nominal_samples() const { return *fit_samples_; }
+  /// N of the nominal lifting line's circulation series (0: no decomposition).
+  int circulation_terms() const;
   /// The hypothesis keeps the nominal aerodynamics (no rebuild, no blockage).
   bool KeepsAerodynamics(const Hypothesis& h) const;
 

@@ -83,7 +83,7 @@ TEST(Diagnose, RecoversASensorDelayWithinItsInterval) {
   for (const auto& x : r->candidates)
     if (x.effect == "sensor_delay") c = &x;
   ASSERT_NE(c, nullptr);
-  ASSERT_EQ(c->intervals.size(), 1u);
+  ASSERT_EQ(c->intervals.size(), 2u);  // delay_s, delay_spread_s
   EXPECT_LE(c->intervals[0].first, 0.012);
   EXPECT_GE(c->intervals[0].second, 0.012);
   EXPECT_NEAR(c->values[0], 0.012, 3e-4);
@@ -91,6 +91,52 @@ TEST(Diagnose, RecoversASensorDelayWithinItsInterval) {
   EXPECT_GT(r->held_out_chi2.before, 50.0);
   EXPECT_LT(r->held_out_chi2.after, 1.3);
   EXPECT_NEAR(r->updated_model.structure.sensors[0].delay_s, c->values[0], 1e-15);
+}
+
+// A latency spread over D within the record (clock drift, exposure) is a pure
+// delay times sinc(omega D / 2): both are recovered within their intervals, and
+// the written model carries both.
+TEST(Diagnose, RecoversALatencyAndItsSpread) {
+  aeroelastic::WingModel truth = Kth();
+  for (auto& s : truth.structure.sensors) {
+    s.delay_s = 0.012;
+    s.delay_spread_s = 0.02;  // sinc = 0.86 at 15 Hz
+  }
+  auto r = Diagnose(Kth(), Synthetic(truth, 0.95, 29, 17), Options());
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_FALSE(r->effects.empty());
+  EXPECT_EQ(r->effects[0], "sensor_delay");
+  const CandidateResult* c = nullptr;
+  for (const auto& x : r->candidates)
+    if (x.effect == "sensor_delay") c = &x;
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->intervals.size(), 2u);
+  for (int k : {0, 1}) {
+    const double t = k == 0 ? 0.012 : 0.02;
+    EXPECT_LE(c->intervals[k].first, t) << c->param_names[k];
+    EXPECT_GE(c->intervals[k].second, t) << c->param_names[k];
+  }
+  EXPECT_LT(r->held_out_chi2.after, 1.3);
+  EXPECT_EQ(r->updated_model.structure.sensors[2].delay_spread_s, c->values[1]);
+}
+
+// An effect's own threshold delta_e acts on that effect alone: made prohibitive
+// for sensor_delay, the latency data are explained by its servo look-alike instead
+// (a pure delay is a servo's delay), and the hypothesis list still ranks
+// sensor_delay by its own fit.
+TEST(Diagnose, PerEffectThresholdActsOnItsEffectOnly) {
+  aeroelastic::WingModel truth = Kth();
+  for (auto& s : truth.structure.sensors) s.delay_s = 0.012;
+  DiagnosisOptions o = Options();
+  o.effect_threshold_extra.assign(AllEffects().size(), 0.0);
+  o.effect_threshold_extra[static_cast<std::size_t>(Effect::kSensorDelay)] = 50.0;
+  auto r = Diagnose(Kth(), Synthetic(truth, 0.95, 29, 11), o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_FALSE(r->effects.empty());
+  EXPECT_EQ(r->effects[0], "actuator");
+  bool listed = false;
+  for (const auto& h : r->hypotheses) listed = listed || h.name == "sensor_delay";
+  EXPECT_TRUE(listed);
 }
 
 TEST(Diagnose, RecoversModalDampingPerMode) {
