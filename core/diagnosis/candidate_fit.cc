@@ -111,7 +111,8 @@ class HypothesisProblem {
   }
 
   // Residuals: sqrt(2) Re/Im(g_d - g_m)/sigma_eff per training point, so that
-  // 1/2 sum r^2 = chi^2; then (factor - 1)/sigma_p per mode.
+  // 1/2 sum r^2 = chi^2; then (factor - 1)/sigma_p per mode, then each correction
+  // coefficient / its prior sigma.
   // With `jacobian` (row-major, num_residuals x layout.size()): also the nuisance
   // columns, analytically (ForwardModel::Predict's d_nuisance); effect columns untouched.
   bool Residuals(const double* x, double* r, double* jacobian = nullptr) const {

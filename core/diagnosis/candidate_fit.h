@@ -3,7 +3,8 @@
 // physical ranges of SpecFor). Every hypothesis, `none` included, also fits one
 // in-vacuum frequency factor per mode with a Gaussian prior of the GVT
 // tolerance, so that a nominal stiffness or mass within tolerance is not blamed
-// on an effect. The cost is chi^2 = sum |g_data - g_model|^2 / sigma_eff^2
+// on an effect, and a smooth-in-k aerodynamic correction (forward_model.h), so
+// that the nominal theory's own aerodynamic error is not either. The cost is chi^2 = sum |g_data - g_model|^2 / sigma_eff^2
 // over the training points plus the prior, sigma_eff^2 = sigma^2 + (eps |g|)^2
 // with eps the nominal model's own relative error floor.
 #pragma once
