@@ -296,10 +296,16 @@ StatusOr<DiagnosisResult> Diagnose(const aeroelastic::WingModel& model, const st
   std::vector<double> speeds = o.flutter_speeds_m_s;
   if (speeds.empty())
     for (double u = 0.5 * d.speeds_m_s.front(); u <= 3.0 * d.speeds_m_s.back() + 1e-9; u += 0.25) speeds.push_back(u);
-  res.flutter_before = Flutter(nominal, speeds);
-  res.flutter_after = Flutter(after.system, speeds);
-  const auto ab = AlphaRequired(nominal, model, d, o.alpha_points);
-  const auto aa = AlphaRequired(after.system, updated, d, o.alpha_points);
+  // The four before/after figures are independent: on the fits' workers.
+  std::optional<double> ab, aa;
+  ForEach(o.parallel_for, 4, [&](int i) {
+    switch (i) {
+      case 0: res.flutter_before = Flutter(nominal, speeds); break;
+      case 1: res.flutter_after = Flutter(after.system, speeds); break;
+      case 2: ab = AlphaRequired(nominal, model, d, o.alpha_points); break;
+      default: aa = AlphaRequired(after.system, updated, d, o.alpha_points); break;
+    }
+  });
   if (ab && aa) res.alpha_required = BeforeAfter{*ab, *aa};
   return res;
 }
