@@ -338,8 +338,8 @@ Status ForwardModel::Predict(const aeroelastic::AeroelasticSystem& system, const
             d_nuisance->row(p) += g.weights[m] * dy[j0 + static_cast<int>(m)].row(r);
         }
     } else {
-      if (correction && !correction->empty())
-        return FailedPrecondition("the aerodynamic correction needs the sampled aerodynamics of the fits");
+      if ((correction && !correction->empty()) || d_nuisance)
+        return FailedPrecondition("the aerodynamic correction and its derivatives need the sampled aerodynamics of the fits");
       AEROMU_ASSIGN_OR_RETURN(frf, aeroelastic::ComputeFrf(s, d.speeds_m_s[i], g.fine_hz, d.sensor_rows));
     }
     for (int p : points_of_speed_[i]) {
