@@ -41,9 +41,10 @@ class HypothesisProblem {
     }
     layout_.n_modes = fm.nominal_system().system.num_modes();
     if (o.aero_correction != AeroCorrectionForm::kNone) {
-      on_terms_ = o.aero_correction == AeroCorrectionForm::kPerTerm && fm.circulation_terms() > 0;
+      const int terms = o.aero_correction == AeroCorrectionForm::kPerTerm ? fm.circulation_terms() : 0;
+      on_terms_ = terms > 0;
       layout_.correction_rows = o.aero_correction == AeroCorrectionForm::kCommon ? 1
-                                : on_terms_                                   ? fm.circulation_terms()
+                                : on_terms_                                   ? terms
                                                                               : layout_.n_modes;
       layout_.correction_cols = std::max(0, o.aero_correction_degree) + 1;
     }

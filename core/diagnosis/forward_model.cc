@@ -201,6 +201,7 @@ StatusOr<AeroSamples> ForwardModel::Sample(const aeroelastic::AeroelasticSystem&
                                            const std::vector<bool>& use_speed) const {
   AeroSamples a;
   a.at.resize(grids_.size());
+  if (s.decomposition && options_.sample_decomposition) a.decomposition.resize(grids_.size());
   for (std::size_t i = 0; i < grids_.size(); ++i) {
     if (!use_speed[i]) continue;
     const double u = data_->speeds_m_s[i];
@@ -210,7 +211,6 @@ StatusOr<AeroSamples> ForwardModel::Sample(const aeroelastic::AeroelasticSystem&
       a.at[i].push_back(std::move(g));
       if (s.decomposition && options_.sample_decomposition) {
         AEROMU_ASSIGN_OR_RETURN(aero::CirculationDecomposition c, s.decomposition(k));
-        a.decomposition.resize(grids_.size());
         a.decomposition[i].push_back(std::move(c));
       }
     }
@@ -262,7 +262,7 @@ Status ForwardModel::Predict(const aeroelastic::AeroelasticSystem& system, const
         const double w = 2.0 * std::numbers::pi * g.fine_hz[j];
         const aero::GeneralizedForces& a = samples->at[i][j];
         Eigen::VectorXcd rhs = -w * w * s.f.cast<std::complex<double>>();
-        if (correction && !correction->empty() && correction->on_terms) {
+        if (corrected && correction->on_terms) {
           if (samples->decomposition.size() <= static_cast<std::size_t>(i) || samples->decomposition[i].size() <= j)
             return FailedPrecondition("an aerodynamic correction on circulation terms needs the lifting line");
           const aero::CirculationDecomposition& dc = samples->decomposition[i][j];
@@ -270,7 +270,7 @@ Status ForwardModel::Predict(const aeroelastic::AeroelasticSystem& system, const
           for (Eigen::Index n = 0; n < V.cols(); ++n) V.col(n) *= correction->Factor(static_cast<int>(n), dc.k);
           Q = -q * (dc.A0 + V * dc.gamma.topRows(M).transpose());
           rhs += q * (correction->flap_loads ? Eigen::VectorXcd(dc.a0 + V * dc.gamma.row(M).transpose()) : a.a);
-        } else if (correction && !correction->empty()) {
+        } else if (corrected) {
           for (int m = 0; m < M; ++m) {
             const std::complex<double> c = correction->Factor(m, a.k);
             Q.row(m) = (-q * c) * a.A.row(m);
@@ -338,7 +338,7 @@ Status ForwardModel::Predict(const aeroelastic::AeroelasticSystem& system, const
             d_nuisance->row(p) += g.weights[m] * dy[j0 + static_cast<int>(m)].row(r);
         }
     } else {
-      if ((correction && !correction->empty()) || d_nuisance)
+      if (corrected || d_nuisance)
         return FailedPrecondition("the aerodynamic correction and its derivatives need the sampled aerodynamics of the fits");
       AEROMU_ASSIGN_OR_RETURN(frf, aeroelastic::ComputeFrf(s, d.speeds_m_s[i], g.fine_hz, d.sensor_rows));
     }

@@ -10,10 +10,9 @@
 #include "core/io/model_file.h"
 #include "jobs/job.h"
 #include "core/io/measured_frf.h"
+#include "tests/common/kth_model.h"
 
 namespace aeromu::testing {
-
-inline const std::string kKthModelPath = std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml";
 
 /// A request of `kind` on models/kth-labwing.toml, with nothing else set.
 inline jobs::JobRequest KthJob(jobs::JobKind kind) {

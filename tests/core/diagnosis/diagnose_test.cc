@@ -12,14 +12,18 @@
 #include "core/aeroelastic/wing_system.h"
 #include "core/diagnosis/diagnose.h"
 #include "core/io/model_file.h"
+#include "tests/common/kth_model.h"
 
 namespace aeromu::diagnosis {
 namespace {
 
-aeroelastic::WingModel Kth() {
-  auto m = io::ReadModelFile(std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml");
-  EXPECT_TRUE(m.ok());
-  return *m;
+aeroelastic::WingModel Kth() { return testing::KthModel(); }
+
+// The candidate entry of `effect` in the result, or nullptr.
+const CandidateResult* FindCandidate(const DiagnosisResult& r, const std::string& effect) {
+  for (const auto& c : r.candidates)
+    if (c.effect == effect) return &c;
+  return nullptr;
 }
 
 // FRFs of `model` at 6/9/12/14 m/s, 0.5-15 Hz, with complex Gaussian noise of
@@ -79,9 +83,7 @@ TEST(Diagnose, RecoversASensorDelayWithinItsInterval) {
   ASSERT_TRUE(r.ok()) << r.status().message();
   ASSERT_FALSE(r->effects.empty());
   EXPECT_EQ(r->effects[0], "sensor_delay");
-  const CandidateResult* c = nullptr;
-  for (const auto& x : r->candidates)
-    if (x.effect == "sensor_delay") c = &x;
+  const CandidateResult* c = FindCandidate(*r, "sensor_delay");
   ASSERT_NE(c, nullptr);
   ASSERT_EQ(c->intervals.size(), 2u);  // delay_s, delay_spread_s
   EXPECT_LE(c->intervals[0].first, 0.012);
@@ -106,9 +108,7 @@ TEST(Diagnose, RecoversALatencyAndItsSpread) {
   ASSERT_TRUE(r.ok()) << r.status().message();
   ASSERT_FALSE(r->effects.empty());
   EXPECT_EQ(r->effects[0], "sensor_delay");
-  const CandidateResult* c = nullptr;
-  for (const auto& x : r->candidates)
-    if (x.effect == "sensor_delay") c = &x;
+  const CandidateResult* c = FindCandidate(*r, "sensor_delay");
   ASSERT_NE(c, nullptr);
   ASSERT_EQ(c->intervals.size(), 2u);
   for (int k : {0, 1}) {

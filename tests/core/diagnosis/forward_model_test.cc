@@ -3,22 +3,21 @@
 // dynamic pressure times 1 + c (the density), and a per-row factor linear in k
 // is the core's ComputeFrf on aerodynamics whose rows are scaled by hand.
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <optional>
 
 #include <gtest/gtest.h>
 
 #include "core/aeroelastic/frequency_response.h"
 #include "core/diagnosis/forward_model.h"
 #include "core/io/model_file.h"
+#include "tests/common/kth_model.h"
 
 namespace aeromu::diagnosis {
 namespace {
 
-aeroelastic::WingModel Kth() {
-  auto m = io::ReadModelFile(std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml");
-  EXPECT_TRUE(m.ok());
-  return *m;
-}
+aeroelastic::WingModel Kth() { return testing::KthModel(); }
 
 // Two speeds, every sensor, 1-15 Hz (values are irrelevant: only the lines are used).
 DataSet Lines(const aeroelastic::WingModel& m) {
@@ -41,84 +40,93 @@ double MaxRelative(const std::vector<std::complex<double>>& a, const std::vector
   return e;
 }
 
+// The KTH model's forward model on Lines(), at the lines themselves (no window).
+struct Fixture {
+  aeroelastic::WingModel m = Kth();
+  DataSet d = Lines(m);
+  std::vector<bool> all = std::vector<bool>(d.num_speeds(), true);
+  std::optional<ForwardModel> fm;
+  explicit Fixture(bool sample_decomposition = false) {
+    ForwardOptions fo;
+    fo.hann_window = false;
+    fo.sample_decomposition = sample_decomposition;
+    auto f = ForwardModel::Create(m, d, fo);
+    EXPECT_TRUE(f.ok()) << f.status().message();
+    if (f.ok()) fm = std::move(*f);
+  }
+  /// The fits' prediction with correction `c`.
+  std::vector<std::complex<double>> Corrected(const AeroCorrection& c) const {
+    std::vector<std::complex<double>> y;
+    EXPECT_TRUE(fm->Predict(fm->fit_nominal_system(), {}, all, &y, true, &fm->fit_nominal_samples(), &c).ok());
+    return y;
+  }
+  /// Largest |y - H| / |H| over every point, H the core's ComputeFrf of `s` at the lines.
+  double ErrorAgainstCoreFrf(const aeroelastic::AeroelasticSystem& s, const std::vector<std::complex<double>>& y) const {
+    double e = 0.0;
+    for (int i = 0; i < d.num_speeds(); ++i) {
+      auto frf = aeroelastic::ComputeFrf(s, d.speeds_m_s[i], d.frequency_hz[i], d.sensor_rows);
+      EXPECT_TRUE(frf.ok()) << frf.status().message();
+      if (!frf.ok()) return std::numeric_limits<double>::infinity();
+      for (std::size_t p = 0; p < d.points.size(); ++p) {
+        const DataPoint& dp = d.points[p];
+        if (dp.speed != i) continue;
+        const std::complex<double> ref = frf->g(dp.sensor_row, dp.line);
+        e = std::max(e, std::abs(y[p] - ref) / std::abs(ref));
+      }
+    }
+    return e;
+  }
+};
+
 TEST(AeroCorrection, ConstantRealFactorIsTheDynamicPressure) {
-  const aeroelastic::WingModel m = Kth();
-  const DataSet d = Lines(m);
-  ForwardOptions fo;
-  fo.hann_window = false;
-  auto fm = ForwardModel::Create(m, d, fo);
-  ASSERT_TRUE(fm.ok()) << fm.status().message();
-  const std::vector<bool> all(d.num_speeds(), true);
+  const Fixture x;
+  ASSERT_TRUE(x.fm);
+  const ForwardModel& fm = *x.fm;
   AeroCorrection c;
   c.c = Eigen::MatrixXcd::Constant(1, 1, 0.1);
-  c.k_ref = fm->correction_k_ref();
-  std::vector<std::complex<double>> corrected, denser;
-  ASSERT_TRUE(fm->Predict(fm->fit_nominal_system(), {}, all, &corrected, true, &fm->fit_nominal_samples(), &c).ok());
-  aeroelastic::AeroelasticSystem s = fm->fit_nominal_system();
+  c.k_ref = fm.correction_k_ref();
+  std::vector<std::complex<double>> denser;
+  aeroelastic::AeroelasticSystem s = fm.fit_nominal_system();
   s.density *= 1.1;
-  ASSERT_TRUE(fm->Predict(s, {}, all, &denser, true, &fm->fit_nominal_samples()).ok());
-  EXPECT_LT(MaxRelative(corrected, denser), 1e-12);
+  ASSERT_TRUE(fm.Predict(s, {}, x.all, &denser, true, &fm.fit_nominal_samples()).ok());
+  EXPECT_LT(MaxRelative(x.Corrected(c), denser), 1e-12);
   // c = 0: the uncorrected prediction bit for bit.
-  std::vector<std::complex<double>> plain, zero;
+  std::vector<std::complex<double>> plain;
   AeroCorrection z;
   z.c = Eigen::MatrixXcd::Zero(5, 2);
-  ASSERT_TRUE(fm->Predict(fm->fit_nominal_system(), {}, all, &plain, true, &fm->fit_nominal_samples()).ok());
-  ASSERT_TRUE(fm->Predict(fm->fit_nominal_system(), {}, all, &zero, true, &fm->fit_nominal_samples(), &z).ok());
-  EXPECT_EQ(plain, zero);
+  ASSERT_TRUE(fm.Predict(fm.fit_nominal_system(), {}, x.all, &plain, true, &fm.fit_nominal_samples()).ok());
+  EXPECT_EQ(plain, x.Corrected(z));
 }
 
 // Without flap_loads the correction leaves the flap's loads a alone: the same as
 // scaling A only by hand.
 TEST(AeroCorrection, MotionOnlyLeavesTheFlapLoads) {
-  const aeroelastic::WingModel m = Kth();
-  const DataSet d = Lines(m);
-  ForwardOptions fo;
-  fo.hann_window = false;
-  auto fm = ForwardModel::Create(m, d, fo);
-  ASSERT_TRUE(fm.ok()) << fm.status().message();
+  const Fixture x;
+  ASSERT_TRUE(x.fm);
   AeroCorrection c;
-  c.k_ref = fm->correction_k_ref();
+  c.k_ref = x.fm->correction_k_ref();
   c.c = Eigen::MatrixXcd::Constant(1, 1, std::complex<double>(0.08, -0.05));
   c.flap_loads = false;
-  const std::vector<bool> all(d.num_speeds(), true);
-  std::vector<std::complex<double>> corrected;
-  ASSERT_TRUE(fm->Predict(fm->fit_nominal_system(), {}, all, &corrected, true, &fm->fit_nominal_samples(), &c).ok());
-  aeroelastic::AeroelasticSystem s = fm->fit_nominal_system();
+  aeroelastic::AeroelasticSystem s = x.fm->fit_nominal_system();
   const auto base = s.aero;
   s.aero = [base](double k) -> StatusOr<aero::GeneralizedForces> {
     AEROMU_ASSIGN_OR_RETURN(aero::GeneralizedForces g, base(k));
     g.A *= std::complex<double>(1.08, -0.05);
     return g;
   };
-  for (int i = 0; i < d.num_speeds(); ++i) {
-    auto frf = aeroelastic::ComputeFrf(s, d.speeds_m_s[i], d.frequency_hz[i], d.sensor_rows);
-    ASSERT_TRUE(frf.ok()) << frf.status().message();
-    for (std::size_t p = 0; p < d.points.size(); ++p) {
-      const DataPoint& dp = d.points[p];
-      if (dp.speed != i) continue;
-      const std::complex<double> ref = frf->g(dp.sensor_row, dp.line);
-      EXPECT_LT(std::abs(corrected[p] - ref), 1e-10 * std::abs(ref));
-    }
-  }
+  EXPECT_LT(x.ErrorAgainstCoreFrf(s, x.Corrected(c)), 1e-10);
 }
 
 TEST(AeroCorrection, PerModeRowsLinearInKMatchScaledAerodynamics) {
-  const aeroelastic::WingModel m = Kth();
-  const DataSet d = Lines(m);
-  ForwardOptions fo;
-  fo.hann_window = false;
-  auto fm = ForwardModel::Create(m, d, fo);
-  ASSERT_TRUE(fm.ok()) << fm.status().message();
-  const int M = fm->fit_nominal_system().num_modes();
+  const Fixture x;
+  ASSERT_TRUE(x.fm);
+  const int M = x.fm->fit_nominal_system().num_modes();
   AeroCorrection c;
-  c.k_ref = fm->correction_k_ref();
+  c.k_ref = x.fm->correction_k_ref();
   c.c.resize(M, 2);
   for (int r = 0; r < M; ++r) c.c.row(r) << std::complex<double>(0.05 * (r - 2), 0.03), std::complex<double>(-0.04, 0.02 * r);
-  const std::vector<bool> all(d.num_speeds(), true);
-  std::vector<std::complex<double>> corrected;
-  ASSERT_TRUE(fm->Predict(fm->fit_nominal_system(), {}, all, &corrected, true, &fm->fit_nominal_samples(), &c).ok());
   // Independent: the core's FRF on aerodynamics with rows scaled by 1 + c0 + c1 k / k_ref.
-  aeroelastic::AeroelasticSystem s = fm->fit_nominal_system();
+  aeroelastic::AeroelasticSystem s = x.fm->fit_nominal_system();
   const auto base = s.aero;
   const Eigen::MatrixXcd cc = c.c;
   const double k_ref = c.k_ref;
@@ -131,60 +139,32 @@ TEST(AeroCorrection, PerModeRowsLinearInKMatchScaledAerodynamics) {
     }
     return g;
   };
-  for (int i = 0; i < d.num_speeds(); ++i) {
-    auto frf = aeroelastic::ComputeFrf(s, d.speeds_m_s[i], d.frequency_hz[i], d.sensor_rows);
-    ASSERT_TRUE(frf.ok()) << frf.status().message();
-    double e = 0.0;
-    for (std::size_t p = 0; p < d.points.size(); ++p) {
-      const DataPoint& dp = d.points[p];
-      if (dp.speed != i) continue;
-      const std::complex<double> ref = frf->g(dp.sensor_row, dp.line);
-      e = std::max(e, std::abs(corrected[p] - ref) / std::abs(ref));
-    }
-    EXPECT_LT(e, 1e-10) << "speed " << d.speeds_m_s[i];
-  }
+  EXPECT_LT(x.ErrorAgainstCoreFrf(s, x.Corrected(c)), 1e-10);
 }
 
 // On circulation terms, every gamma_mn of Eqs. (6)-(7) times 1 + c_n0 + c_n1 k / k_ref:
 // the core's FRF on the decomposition reassembled with the scaled gammas.
 TEST(AeroCorrection, OnTermsScalesTheCirculationCoefficients) {
-  const aeroelastic::WingModel m = Kth();
-  const DataSet d = Lines(m);
-  ForwardOptions fo;
-  fo.hann_window = false;
-  fo.sample_decomposition = true;
-  auto fm = ForwardModel::Create(m, d, fo);
-  ASSERT_TRUE(fm.ok()) << fm.status().message();
-  const int N = fm->circulation_terms();
-  ASSERT_EQ(N, m.aero.terms);
+  const Fixture x(/*sample_decomposition=*/true);
+  ASSERT_TRUE(x.fm);
+  const int N = x.fm->circulation_terms();
+  ASSERT_EQ(N, x.m.aero.terms);
   AeroCorrection c;
-  c.k_ref = fm->correction_k_ref();
+  c.k_ref = x.fm->correction_k_ref();
   c.on_terms = true;
   c.c.resize(N, 2);
   for (int n = 0; n < N; ++n) c.c.row(n) << std::complex<double>(0.04 * n - 0.1, 0.02), std::complex<double>(0.03, -0.01 * n);
-  const std::vector<bool> all(d.num_speeds(), true);
-  std::vector<std::complex<double>> corrected;
-  ASSERT_TRUE(fm->Predict(fm->fit_nominal_system(), {}, all, &corrected, true, &fm->fit_nominal_samples(), &c).ok());
-  aeroelastic::AeroelasticSystem s = fm->fit_nominal_system();
+  aeroelastic::AeroelasticSystem s = x.fm->fit_nominal_system();
   const auto dec = s.decomposition;
   const Eigen::MatrixXcd cc = c.c;
   const double k_ref = c.k_ref;
   s.aero = [dec, cc, k_ref](double k) -> StatusOr<aero::GeneralizedForces> {
-    AEROMU_ASSIGN_OR_RETURN(aero::CirculationDecomposition x, dec(k));
-    Eigen::MatrixXcd gamma = x.gamma;
+    AEROMU_ASSIGN_OR_RETURN(aero::CirculationDecomposition g, dec(k));
+    Eigen::MatrixXcd gamma = g.gamma;
     for (Eigen::Index n = 0; n < gamma.cols(); ++n) gamma.col(n) *= 1.0 + cc(n, 0) + cc(n, 1) * (k / k_ref);
-    return x.Assemble(gamma);
+    return g.Assemble(gamma);
   };
-  for (int i = 0; i < d.num_speeds(); ++i) {
-    auto frf = aeroelastic::ComputeFrf(s, d.speeds_m_s[i], d.frequency_hz[i], d.sensor_rows);
-    ASSERT_TRUE(frf.ok()) << frf.status().message();
-    for (std::size_t p = 0; p < d.points.size(); ++p) {
-      const DataPoint& dp = d.points[p];
-      if (dp.speed != i) continue;
-      const std::complex<double> ref = frf->g(dp.sensor_row, dp.line);
-      EXPECT_LT(std::abs(corrected[p] - ref), 1e-10 * std::abs(ref));
-    }
-  }
+  EXPECT_LT(x.ErrorAgainstCoreFrf(s, x.Corrected(c)), 1e-10);
 }
 
 // The analytic derivatives with respect to the nuisance (frequency factors, the
