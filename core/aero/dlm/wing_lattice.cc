@@ -168,6 +168,7 @@ StatusOr<BoxModes> ComputeBoxModes(const structure::WingStructure& wing,
   bm.H = Eigen::MatrixXd::Zero(N, M + 1);
   bm.G = Eigen::MatrixXd::Zero(N, M + 1);
   bm.Z = Eigen::MatrixXd::Zero(N, M);
+  bm.flap_chord_m = Eigen::VectorXd::Zero(N);
   const Eigen::VectorXd tip_slope = ModeSlopesAt(modal, wing.semispan);
   for (int j = 0; j < N; ++j) {
     const Box& b = wl.lattice.boxes[j];
@@ -186,6 +187,7 @@ StatusOr<BoxModes> ComputeBoxModes(const structure::WingStructure& wing,
       const double x_h = sec.x_le + wing.flap->hinge * sec.chord;
       bm.H(j, M) = -(b.colloc.x() - x_h);
       bm.G(j, M) = -1.0;
+      bm.flap_chord_m(j) = (1.0 - wing.flap->hinge) * sec.chord;
     }
     const structure::ModeShapeValues sl = modal.ShapeAt(Pl.y());
     bm.Z.row(j) = (sl.w - Pl.x() * sl.theta).transpose();

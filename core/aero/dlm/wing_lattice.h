@@ -49,6 +49,7 @@ StatusOr<WingLattice> BuildWingLattice(const structure::WingStructure& wing, con
 struct BoxModes {
   Eigen::MatrixXd H, G;  ///< N x (M+1)
   Eigen::MatrixXd Z;     ///< N x M
+  Eigen::VectorXd flap_chord_m;  ///< N: the flap's chord c_f at the box's strip (flap boxes; 0 elsewhere)
 };
 StatusOr<BoxModes> ComputeBoxModes(const structure::WingStructure& wing,
                                    const structure::ModalModel& modal, const WingLattice& wl);

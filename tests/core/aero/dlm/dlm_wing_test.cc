@@ -140,6 +140,30 @@ TEST(DlmWing, GeneralizedForcesConvergeWithPanels) {
   EXPECT_LT(da23, 0.04);
 }
 
+// Flap effectiveness scales the flap boxes' normalwash, so by linearity the flap
+// column a is eta(nu) times the full flap's, eta(nu) = 1 - (1 - eta) exp(-i nu lag c_f),
+// exactly for a rectangular flap (one flap chord c_f), and the motion columns A stay.
+TEST(DlmWing, FlapEffectivenessScalesTheFlapColumn) {
+  structure::WingStructure w = Rectangle(1.6, 0.35);
+  w.flap = structure::Flap{0.4, 1.2, 0.8, 0.0, std::nullopt, std::nullopt};
+  const structure::ModalModel modal = Modes(w);
+  DlmOptions o;
+  o.panels_chordwise = 6;
+  o.panels_spanwise = 10;
+  const double b_ref = 0.175, c_f = 0.2 * 0.35;
+  const DlmWing full = *DlmWing::Create(w, modal, o);
+  w.flap->effectiveness = 0.7;
+  w.flap->effectiveness_lag = 1.5;
+  const DlmWing lossy = *DlmWing::Create(w, modal, o);
+  for (double k : {0.0, 0.2, 0.8}) {
+    const ModalForces f1 = *full.Compute(k, b_ref), f = *lossy.Compute(k, b_ref);
+    const double nu = k / b_ref;
+    const std::complex<double> eta = 1.0 - 0.3 * std::exp(std::complex<double>(0.0, -nu * 1.5 * c_f));
+    EXPECT_LT((f.a - eta * f1.a).cwiseAbs().maxCoeff(), 1e-12 * f1.a.cwiseAbs().maxCoeff()) << "k = " << k;
+    EXPECT_EQ((f.A - f1.A).cwiseAbs().maxCoeff(), 0.0) << "k = " << k;
+  }
+}
+
 // Through AeroTable::Build: the table reproduces the direct computation at its grid
 // points, and a parallel build equals the serial one.
 TEST(DlmWing, TableMatchesDirectComputation) {
