@@ -4,11 +4,21 @@
 // follow from D(nu) Delta Cp = w/U with w/U = i nu H + G (wing_lattice.h); each box's
 // load Delta Cp q area acts at its quarter-chord mid-point, so
 //   A = Z^T diag(area) Delta Cp_modes,  a = Z^T diag(area) Delta Cp_flap.
+// Flap effectiveness eta with its convective lag (flap.effectiveness, _lag; the
+// lifting line's form, aero/theodorsen.h FlapEffectiveness) scales the flap boxes'
+// normalwash by eta(nu) = 1 - (1 - eta) exp(-i nu lag c_f): the flow turning the
+// flap achieves. A lifting surface does not split circulatory and apparent-mass
+// pressures, so the whole flap load scales (the lifting line scales the
+// circulatory upwash only).
 #pragma once
 
 #include <Eigen/Dense>
 
+#include <memory>
+#include <vector>
+
 #include "core/aero/dlm/influence.h"
+#include "core/aero/dlm/lattice_cache.h"
 #include "core/aero/dlm/wing_lattice.h"
 #include "core/common/status.h"
 #include "core/structure/modal_model.h"
@@ -36,14 +46,16 @@ class DlmWing {
 
   const WingLattice& lattice() const { return wl_; }
   const BoxModes& box_modes() const { return bm_; }
-  const InfluenceModel& influence() const { return influence_; }
+  const InfluenceModel& influence() const { return *influence_; }
 
  private:
-  DlmWing(WingLattice wl, BoxModes bm, InfluenceModel inf)
+  DlmWing(WingLattice wl, BoxModes bm, std::shared_ptr<const InfluenceModel> inf)
       : wl_(std::move(wl)), bm_(std::move(bm)), influence_(std::move(inf)) {}
+  double flap_effectiveness_ = 1.0, flap_lag_flap_chords_ = 0.0;
   WingLattice wl_;
   BoxModes bm_;
-  InfluenceModel influence_;
+  std::shared_ptr<const InfluenceModel> influence_;  // LatticeCache::Shared()'s
+  std::vector<double> key_;                          // the lattice's LatticeCache key
   Eigen::MatrixXd ZtS_;  // Z^T diag(area), M x N
   Eigen::PartialPivLU<Eigen::MatrixXd> steady_lu_;
 };
