@@ -90,8 +90,10 @@ class HypothesisProblem {
     const double* p = x + layout_.first_correction();
     for (int r = 0; r < layout_.correction_rows; ++r)
       for (int j = 0; j < layout_.correction_cols; ++j, p += 2) c.c(r, j) = {p[0], p[1]};
+    if (ZeroMean()) c.c.rowwise() -= c.c.colwise().mean();
     return c;
   }
+  bool ZeroMean() const { return o_.aero_correction_zero_mean && layout_.correction_rows > 1; }
 
   // The system for the effect part of x, rebuilt only when that part changes.
   StatusOr<const aeroelastic::AeroelasticSystem*> System(const double* x) const {
@@ -126,6 +128,17 @@ class HypothesisProblem {
       return false;
     if (jacobian) {
       const int n = layout_.size(), n0 = layout_.n_effect, nn = layout_.n_modes + layout_.n_correction();
+      if (ZeroMean()) {
+        // Through c = x - mean over rows: each column less the mean of its rows' columns.
+        const int R = layout_.correction_rows, w = 2 * layout_.correction_cols, c0 = layout_.n_modes;
+        const Eigen::MatrixXcd raw = dn.middleCols(c0, R * w);
+        for (int q = 0; q < w; ++q) {
+          Eigen::VectorXcd mean = Eigen::VectorXcd::Zero(dn.rows());
+          for (int r = 0; r < R; ++r) mean += raw.col(r * w + q);
+          mean /= static_cast<double>(R);
+          for (int r = 0; r < R; ++r) dn.col(c0 + r * w + q) = raw.col(r * w + q) - mean;
+        }
+      }
       int row = 0;
       for (int p : train_points_) {
         const double s = -std::sqrt(2.0) / sigma_[p];

@@ -31,6 +31,11 @@ struct FitOptions {
   double aero_correction_bound = 0.3;
   double aero_correction_prior_sigma = 0.1;
   bool aero_correction_flap_loads = true;  ///< Also on the flap's loads a (AeroCorrection).
+  /// Per-mode/per-term rows: remove the rows' mean from every coefficient, so the
+  /// correction cannot scale all loads alike. A common factor on every generalised
+  /// force is a dynamic-pressure change, which is the wall-blockage candidate's
+  /// (tunnel_blockage.h), not the nominal theory's error of the loads' distribution.
+  bool aero_correction_zero_mean = true;
   double omega_prior_sigma = 0.005;    ///< Std. dev. of the per-mode frequency factor.
   double omega_bound = 0.015;          ///< |factor - 1| <= this (a GVT-identified frequency).
   int max_iterations = 20;

@@ -70,7 +70,7 @@ FlutterPoint Flutter(const aeroelastic::AeroelasticSystem& s, const std::vector<
 // alpha_required of Eq. (13) (paper's uncertainty, alpha = 1) on a thinned set of held-out points.
 std::optional<double> AlphaRequired(const aeroelastic::AeroelasticSystem& s, const aeroelastic::WingModel& m,
                                     const DataSet& d, int max_points) {
-  if (max_points <= 0 || !s.decomposition) return std::nullopt;
+  if (max_points <= 0) return std::nullopt;
   std::vector<robust::MeasuredFrf> pts;
   int held = 0;
   for (const DataPoint& p : d.points) held += d.held_out[p.speed];
@@ -83,6 +83,8 @@ std::optional<double> AlphaRequired(const aeroelastic::AeroelasticSystem& s, con
   const int N = m.aero.terms + (m.aero.end_plate_height_m > 0.0 ? 1 : 0);
   auto unc = robust::ParseUncertainty("paper", s.num_modes(), N);
   if (!unc.ok()) return std::nullopt;
+  // Without circulation coefficients (dlm, strip): the paper's modes, method-independent.
+  if (!s.decomposition) unc->structure = robust::UncertaintyStructure::kModalParticipation;
   auto r = robust::ComputeMuVal(s, *unc, pts);
   if (!r.ok() || !std::isfinite(r->alpha_required)) return std::nullopt;
   return r->alpha_required;
@@ -151,7 +153,7 @@ StatusOr<DiagnosisResult> Diagnose(const aeroelastic::WingModel& model, const st
     if (f.ok()) done.push_back(std::move(*f));
   const int n_all = done[0].n_train + done[0].n_holdout;
   auto score = [&](const FitResult& f) {
-    return std::log((f.chi2_train + f.chi2_holdout) / n_all) + f.n_params * o.param_penalty +
+    return std::log(std::max((f.chi2_train + f.chi2_holdout) / n_all, o.chi2_floor)) + f.n_params * o.param_penalty +
            Threshold(o, f.hypothesis);
   };
   // Pairs of the best single with the runners-up, started from the singles' values.
@@ -259,7 +261,7 @@ StatusOr<DiagnosisResult> Diagnose(const aeroelastic::WingModel& model, const st
                               held_mean(done[i]), done[i].n_params});
 
   // The selected explanation and what it resembles.
-  aeroelastic::WingModel updated = model;
+  aeroelastic::WingModel updated = fm.nominal();  // the model in the diagnosis's theory
   if (unexplained) {
     res.effects = {"unexplained"};
   } else if (best.hypothesis.effects.empty()) {
@@ -302,7 +304,7 @@ StatusOr<DiagnosisResult> Diagnose(const aeroelastic::WingModel& model, const st
     switch (i) {
       case 0: res.flutter_before = Flutter(nominal, speeds); break;
       case 1: res.flutter_after = Flutter(after.system, speeds); break;
-      case 2: ab = AlphaRequired(nominal, model, d, o.alpha_points); break;
+      case 2: ab = AlphaRequired(nominal, fm.nominal(), d, o.alpha_points); break;
       default: aa = AlphaRequired(after.system, updated, d, o.alpha_points); break;
     }
   });

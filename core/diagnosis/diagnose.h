@@ -54,6 +54,10 @@ struct DiagnosisOptions {
       0.028,  // wall_blockage
   };
   double param_penalty = 0.01;        ///< c_p.
+  /// chi^2_eff / n below this counts as this in s: fits closer than the noise differ by
+  /// chance (or by table interpolation on exact data), not by evidence; then fewer
+  /// parameters and effects win.
+  double chi2_floor = 0.5;
   double sharpness = 16.0;            ///< kappa.
   double unexplained_chi2 = 2.5;      ///< chi^2_eff / n left by the best fix above this ...
   double unexplained_share = 0.5;     ///< ... and above this share of the nominal one: `unexplained`.

@@ -63,6 +63,7 @@ StatusOr<ForwardModel> ForwardModel::Create(const aeroelastic::WingModel& nomina
                                             const ForwardOptions& options) {
   ForwardModel fm;
   fm.nominal_ = nominal;
+  if (options.theory) fm.nominal_.aero.theory = *options.theory;  // what every build here uses
   fm.data_ = &data;
   fm.options_ = options;
   double f_max = 0.0;
@@ -70,11 +71,11 @@ StatusOr<ForwardModel> ForwardModel::Create(const aeroelastic::WingModel& nomina
   fm.build_options_.theory = options.theory;
   fm.build_options_.min_speed_m_s = data.speeds_m_s.front();
   fm.build_options_.max_omega = 2.0 * std::numbers::pi * f_max * 1.1;
-  AEROMU_ASSIGN_OR_RETURN(aeroelastic::WingSystem ws, fm.Build(nominal));
+  AEROMU_ASSIGN_OR_RETURN(aeroelastic::WingSystem ws, fm.Build(fm.nominal_));
   fm.base_ = std::make_shared<const aeroelastic::WingSystem>(std::move(ws));
   // The data's largest k, with room for the window and a blockage down to -0.05.
   fm.fit_k_max_ = 1.15 * fm.build_options_.max_omega * fm.base_->system.b_ref / data.speeds_m_s.front();
-  AEROMU_ASSIGN_OR_RETURN(aeroelastic::AeroelasticSystem fs, fm.FitBuild(nominal));
+  AEROMU_ASSIGN_OR_RETURN(aeroelastic::AeroelasticSystem fs, fm.FitBuild(fm.nominal_));
   fm.fit_base_ = std::make_shared<const aeroelastic::AeroelasticSystem>(std::move(fs));
   const int os = std::max(1, options.oversample);
   for (const auto& f : data.frequency_hz) {

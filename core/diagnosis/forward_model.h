@@ -27,7 +27,12 @@ struct Hypothesis {
 };
 
 struct ForwardOptions {
-  std::optional<aero::Theory> theory;  ///< Overrides the model's aero.theory.
+  /// The diagnosis's aerodynamics, overriding the model's aero.theory (nullopt: the
+  /// model's). Default: the doublet-lattice lifting surface, the best flow model the
+  /// core has, so that a lifting line's or a strip theory's own error against the
+  /// real flow (tip loss, lift slope, flap lift) is not taken for an effect; the
+  /// written model carries it (ForwardModel::nominal). docs/diagnosis.md.
+  std::optional<aero::Theory> theory = aero::Theory::kDlm;
   bool hann_window = true;             ///< Model the H1 estimate's Hann spectral window.
   int oversample = 2;                  ///< Grid points per line spacing inside the window.
   /// The fits' aerodynamic table: this many points up to the data's largest k

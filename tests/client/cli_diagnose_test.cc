@@ -65,7 +65,14 @@ TEST(CliDiagnose, BadDataNamesRowOrField) {
   }
 }
 
-TEST(CliDiagnose, WrittenModelReproducesTheAfterFigures) {
+// Through the theory the diagnosis ran on: the model's own lifting line (the data's
+// theory: an identity check, the gap closes) and the default doublet lattice (the
+// written model carries theory = "dlm"; the lifting line's own error stays).
+class CliDiagnoseTheory : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CliDiagnoseTheory, WrittenModelReproducesTheAfterFigures) {
+  const std::string theory = GetParam();
+  const bool identity = theory == "lifting-line";
   // Truth: the KTH model with a 10 ms latency on every sensor.
   std::ifstream in(kModel);
   std::stringstream text;
@@ -75,13 +82,20 @@ TEST(CliDiagnose, WrittenModelReproducesTheAfterFigures) {
     toml.insert(p + 12, "delay_s = 0.01\n");
   const std::string truth = Tmp("truth.toml");
   Write(truth, toml);
-  const std::string data = Tmp("data.csv"), written = Tmp("written.toml");
+  const std::string data = Tmp("data_" + theory + ".csv"), written = Tmp("written_" + theory + ".toml");
   Write(data, FrfCsv(truth, {6, 9, 12, 14}, "0.5:15:0.25"));
-  const auto r = RunCli("diagnose " + kModel + " --data " + data +
+  const auto r = RunCli("diagnose " + kModel + " --data " + data + (identity ? " --theory lifting-line" : "") +
                         " --averages 29 --holdout 14 --window none --json --write-model " + written);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
+  EXPECT_EQ(j["theory"], theory);
   EXPECT_EQ(j["diagnosis"]["effects"][0], "sensor_delay");
+  {
+    std::ifstream w(written);
+    std::stringstream wt;
+    wt << w.rdbuf();
+    EXPECT_NE(wt.str().find("theory = \"" + theory + "\""), std::string::npos) << wt.str().substr(0, 400);
+  }
   // held_out_chi2 "after" from `aeromu frf` of the written model at 14 m/s.
   const auto f = RunCli("frf " + written + " --speed 14 --freqs 0.5:15:0.25 --json");
   ASSERT_EQ(f.exit_code, 0) << f.err;
@@ -108,7 +122,7 @@ TEST(CliDiagnose, WrittenModelReproducesTheAfterFigures) {
   ASSERT_GT(n, 200);
   const double after = j["shrinkage"]["held_out_chi2"]["after"].get<double>();
   EXPECT_NEAR(chi2 / n, after, 1e-6 * std::max(1.0, after));
-  EXPECT_LT(after, 0.1 * j["shrinkage"]["held_out_chi2"]["before"].get<double>());
+  EXPECT_LT(after, (identity ? 0.1 : 0.5) * j["shrinkage"]["held_out_chi2"]["before"].get<double>());
   // The flutter point "after" from `aeromu flutter` of the written model.
   const auto fl = RunCli("flutter " + written + " --speeds 3:42:0.25 --json");
   ASSERT_EQ(fl.exit_code, 0) << fl.err;
@@ -118,5 +132,8 @@ TEST(CliDiagnose, WrittenModelReproducesTheAfterFigures) {
   // Both are refined crossings of the same p-k branches; the speed grids differ.
   EXPECT_NEAR(c0["speed_m_s"].get<double>(), j["shrinkage"]["flutter"]["after"]["speed_m_s"].get<double>(), 1e-6 * 17.5);
 }
+
+INSTANTIATE_TEST_SUITE_P(Theories, CliDiagnoseTheory, ::testing::Values("lifting-line", "dlm"),
+                         [](const auto& info) { return info.param == "dlm" ? std::string("Dlm") : std::string("LiftingLine"); });
 
 }  // namespace

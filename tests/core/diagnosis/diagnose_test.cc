@@ -55,6 +55,7 @@ DiagnosisOptions Options() {
   o.data.averages = 29;
   o.data.holdout_speeds_m_s = {14.0};
   o.forward.hann_window = false;  // the synthetic data are exact FRFs, not H1 estimates
+  o.forward.theory = aero::Theory::kLiftingLine;  // the theory that made them: an identity check
   o.alpha_points = 0;
   o.flutter_speeds_m_s = {10.0, 15.0, 20.0};
   return o;
@@ -137,6 +138,26 @@ TEST(Diagnose, PerEffectThresholdActsOnItsEffectOnly) {
   bool listed = false;
   for (const auto& h : r->hypotheses) listed = listed || h.name == "sensor_delay";
   EXPECT_TRUE(listed);
+}
+
+// A q scaled alike on every generalised force (with k at the effective speed) is
+// the blockage candidate's, not the aerodynamic correction's: the correction's
+// rows have zero mean (FitOptions::aero_correction_zero_mean), so the blockage is
+// named and recovered, and the `none` fit cannot hide it.
+TEST(Diagnose, RecoversATunnelBlockageThatTheCorrectionCannotAbsorb) {
+  aeroelastic::WingModel truth = Kth();
+  truth.aero.blockage = 0.08;
+  auto r = Diagnose(Kth(), Synthetic(truth, 0.95, 29, 19), Options());
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_FALSE(r->effects.empty());
+  EXPECT_EQ(r->effects[0], "wall_blockage");
+  const CandidateResult* c = FindCandidate(*r, "wall_blockage");
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->intervals.size(), 1u);
+  EXPECT_LE(c->intervals[0].first, 0.08);
+  EXPECT_GE(c->intervals[0].second, 0.08);
+  EXPECT_LT(r->held_out_chi2.after, 1.3);
+  EXPECT_DOUBLE_EQ(r->updated_model.aero.blockage, c->values[0]);
 }
 
 TEST(Diagnose, RecoversModalDampingPerMode) {

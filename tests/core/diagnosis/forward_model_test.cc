@@ -49,6 +49,7 @@ struct Fixture {
   explicit Fixture(bool sample_decomposition = false) {
     ForwardOptions fo;
     fo.hann_window = false;
+    fo.theory = aero::Theory::kLiftingLine;  // the model's: the correction per term needs its gammas
     fo.sample_decomposition = sample_decomposition;
     auto f = ForwardModel::Create(m, d, fo);
     EXPECT_TRUE(f.ok()) << f.status().message();
@@ -175,6 +176,7 @@ TEST(AeroCorrection, NuisanceDerivativesMatchCentralDifferences) {
   const aeroelastic::WingModel m = Kth();
   const DataSet d = Lines(m);
   ForwardOptions fo;  // with the Hann window
+  fo.theory = aero::Theory::kLiftingLine;
   fo.sample_decomposition = true;
   auto fm = ForwardModel::Create(m, d, fo);
   ASSERT_TRUE(fm.ok()) << fm.status().message();

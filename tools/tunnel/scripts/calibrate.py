@@ -19,7 +19,7 @@ def decide(hyps, P):
     S = []
     for h in hyps:
         ef = [] if h['effects'] == 'none' else h['effects'].split('+')
-        S.append(math.log(h['chi2_eff_per_point']) + 0.01 * h['params'] + sum(P['d0'] + P.get(e, 0) for e in ef))
+        S.append(math.log(max(h['chi2_eff_per_point'], 0.5)) + 0.01 * h['params'] + sum(P['d0'] + P.get(e, 0) for e in ef))
     smin = min(S); ib = S.index(smin)
     cb = hyps[ib]['chi2_eff_per_point']; cn = [h for h in hyps if h['effects'] == 'none'][0]['chi2_eff_per_point']
     une = cb > P['uc'] and cb > P['us'] * cn
@@ -53,7 +53,7 @@ def extras(subset=None):
         for h in hyps:
             e = h['effects']
             if '+' in e or e == 'none' or e in lab: continue
-            red.setdefault(e, []).append(math.log(cn / h['chi2_eff_per_point']))
+            red.setdefault(e, []).append(math.log(max(cn, 0.5) / max(h['chi2_eff_per_point'], 0.5)))
     x = {e: max(0.0, sorted(v)[int(q * (len(v) - 1))]) for e, v in red.items()}
     # The servo and the latency are one look-alike pair in FRF-only data: one threshold,
     # so that a tie goes to the hypothesis with fewer parameters.
