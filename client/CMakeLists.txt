@@ -8,7 +8,7 @@ aeromu_library(NAME client
   PUBLIC_DEPS aeromu::wire aeromu::jobs aeromu::contract aeromu::common Threads::Threads nlohmann_json::nlohmann_json)
 
 add_executable(aeromu cli/main.cc cli/ranges.cc cli/tables.cc cli/progress_bar.cc cli/outputs.cc cli/import_command.cc
-  cli/diagnose_command.cc cli/diagnose_report.cc cli/uncertainty_io.cc)
+  cli/diagnose_command.cc cli/diagnose_report.cc cli/uncertainty_io.cc cli/submit.cc)
 target_link_libraries(aeromu PRIVATE aeromu::client aeromu::jobs aeromu::io aeromu::diagnosis aeromu::figures aeromu::matfile
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(aeromu PRIVATE ${PROJECT_SOURCE_DIR})

@@ -306,7 +306,9 @@ class DdsBackend final : public Backend {
       StatusOr<nlohmann::json> merged = jobs::MergeResultDocuments(sweep.request.kind, std::move(parts));
       Retire(sweep);
       const wire::JobRequestValue last = std::move(c.request);
-      if (merged.ok()) sweep.state->Finish(Status::Ok(), std::move(merged).value());
+      if (merged.ok() && jobs::HasConclusion(sweep.request.kind))
+        Conclude(sweep.state, std::move(sweep.request), std::move(merged).value());
+      else if (merged.ok()) sweep.state->Finish(Status::Ok(), std::move(merged).value());
       else sweep.state->Finish(merged.status(), nlohmann::json());
       const uint64_t id = sweep.state->sweep_id;
       sweeps_.erase(id);
@@ -314,6 +316,22 @@ class DdsBackend final : public Backend {
     } else {
       (void)e_->requests.Unregister(c.request);  // done: never replayed to a server
     }
+  }
+
+  // The kind's work after the merge (diagnose: the pair fits, the ranking) on
+  // its own thread, not this DDS thread: seconds of computation. The client's
+  // destructor stops (between stages) and joins it.
+  void Conclude(std::shared_ptr<SweepState> state, jobs::JobRequest request, nlohmann::json merged) {
+    std::erase_if(concluders_, [](const Concluder& c) { return c.done->load(); });
+    auto done = std::make_shared<std::atomic<bool>>(false);
+    concluders_.push_back(Concluder{
+        done, std::jthread([state = std::move(state), request = std::move(request), doc = std::move(merged),
+                            done](std::stop_token stop) mutable {
+          const Status s = jobs::ConcludeMerged(request, &doc, stop);
+          if (s.ok()) state->Finish(Status::Ok(), std::move(doc));
+          else state->Finish(s, nlohmann::json());
+          *done = true;
+        })});
   }
 
   void PublishProgress(const Sweep& sweep) {
@@ -452,7 +470,9 @@ class DdsBackend final : public Backend {
         if (writers.ok() && servers.size() < *writers && now - FirstAliveSince() < settle_) return true;
       }
       const int wanted = sweep.max_chunks > 0 ? sweep.max_chunks
-                                              : (sweep.target == kAutoTarget ? kChunksPerServer * static_cast<int>(servers.size()) : 1);
+                                              : (sweep.target == kAutoTarget ? jobs::AutoChunksPerServer(sweep.request.kind, kChunksPerServer) *
+                                                                                   static_cast<int>(servers.size())
+                                                                             : 1);
       const int n = std::min(wanted, static_cast<int>(jobs::kMaxChunkCount));  // servers refuse more
       const std::vector<jobs::JobRequest> parts = jobs::SplitJob(sweep.request, n);
       const uint64_t sweep_id = sweep.state->sweep_id;
@@ -553,6 +573,11 @@ class DdsBackend final : public Backend {
   std::map<uint64_t, std::pair<uint64_t, uint32_t>> by_job_;  // job id -> (sweep, chunk)
   std::map<uint64_t, std::shared_ptr<SweepState>> retired_;   // ended jobs' ids, for late results
 
+  struct Concluder {
+    std::shared_ptr<std::atomic<bool>> done;
+    std::jthread thread;
+  };
+  std::vector<Concluder> concluders_;  // DDS thread only; joined after thread_ (declared after it)
   std::thread thread_;
 };
 

@@ -6,8 +6,9 @@ aeromu_library(NAME contract SOURCES job.cc
 # The job kinds on the numerical core (one table: job_kinds.cc) and the
 # executor that runs them, shared by aeromu-server and the client's embedded mode.
 aeromu_library(NAME jobs
-  SOURCES job_kinds.cc aeroelastic_jobs.cc robust_jobs.cc job_common.cc chunking.cc run_job.cc
-    executor.cc job_limits.cc
-  PUBLIC_DEPS aeromu::contract aeromu::aeroelastic aeromu::aero aeromu::common nlohmann_json::nlohmann_json
+  SOURCES job_kinds.cc aeroelastic_jobs.cc robust_jobs.cc diagnose_jobs.cc diagnose_document.cc job_common.cc
+    chunking.cc run_job.cc executor.cc job_limits.cc
+  PUBLIC_DEPS aeromu::contract aeromu::aeroelastic aeromu::aero aeromu::diagnosis aeromu::common
+    nlohmann_json::nlohmann_json
     Threads::Threads
   PRIVATE_DEPS aeromu::robust aeromu::io)

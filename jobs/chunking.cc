@@ -1,6 +1,7 @@
 #include "jobs/chunking.h"
 
 #include <algorithm>
+#include <exception>
 
 #include "jobs/job_kind.h"
 
@@ -78,6 +79,28 @@ StatusOr<json> MergeResultDocuments(JobKind kind, std::vector<json> chunks) {
     if (!s.ok()) return Status(s.code(), which + ": " + s.message());
   }
   return std::move(merged);
+}
+
+bool HasConclusion(JobKind kind) {
+  const StatusOr<const JobKindSpec*> spec = FindKind(kind);
+  return spec.ok() && (*spec)->conclude != nullptr;
+}
+
+int AutoChunksPerServer(JobKind kind, int usual) {
+  const StatusOr<const JobKindSpec*> spec = FindKind(kind);
+  return spec.ok() && (*spec)->one_chunk_per_server ? 1 : usual;
+}
+
+Status ConcludeMerged(const JobRequest& request, json* merged, std::stop_token stop) {
+  const StatusOr<const JobKindSpec*> spec = FindKind(request.kind);
+  if (!spec.ok() || (*spec)->conclude == nullptr) return Status::Ok();
+  try {
+    return (*spec)->conclude(request, *merged, std::move(stop));
+  } catch (const std::exception& e) {
+    return Internal(std::string("unexpected exception: ") + e.what());
+  } catch (...) {
+    return Internal("unexpected non-standard exception");
+  }
 }
 
 StatusOr<std::string> MergeResults(JobKind kind, const std::vector<std::string>& chunk_json) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <stop_token>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,7 +19,8 @@
 namespace aeromu::jobs {
 
 /// True for kinds whose points are independent (their spec has split and
-/// merge): frf, murs, muval. modes, flutter, robust and mu run whole.
+/// merge): frf, murs, muval, diagnose (its candidates). modes, flutter, robust
+/// and mu run whole.
 bool IsSplittable(JobKind kind);
 
 /// The points a request computes (frequencies, speeds x frequencies, measured
@@ -39,6 +41,19 @@ std::vector<std::pair<std::size_t, std::size_t>> ChunkRanges(std::size_t n, std:
 /// differs (they ran on other tables or settings, so the merge would not have
 /// the whole job's bits).
 StatusOr<nlohmann::json> MergeResultDocuments(JobKind kind, std::vector<nlohmann::json> chunks);
+
+/// The kind's work after the merge (JobKindSpec::conclude) on the merged
+/// document of `request`'s chunks, for a client that ran them on servers; a
+/// no-op for kinds without it and for a document already concluded. Never
+/// throws (kInternal). Slow for diagnose (pair fits): not on a DDS thread.
+Status ConcludeMerged(const JobRequest& request, nlohmann::json* merged, std::stop_token stop = {});
+
+/// True if the kind has work after the merge (diagnose).
+bool HasConclusion(JobKind kind);
+
+/// Chunks per live server of an automatic split over servers: `usual`, or 1
+/// for a kind whose chunks each repeat a costly preparation (diagnose).
+int AutoChunksPerServer(JobKind kind, int usual);
 
 /// The same on JSON text (parses each chunk once, prints the merge once).
 StatusOr<std::string> MergeResults(JobKind kind, const std::vector<std::string>& chunk_json);

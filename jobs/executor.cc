@@ -314,6 +314,17 @@ void Executor::Finish(const std::shared_ptr<Job>& job) {
   StatusOr<json> result = job->failure ? StatusOr<json>(*job->failure)
                                        : MergeResultDocuments(job->request.kind, std::move(job->docs));
   if (!job->failure && !result.ok()) result = Internal("merging chunk results: " + result.status().message());
+  if (result.ok() && job->prepared) {  // the kind's work on all its points together (diagnose)
+    Status concluded = Status::Ok();
+    try {
+      concluded = job->prepared->Conclude(*result, job->stop.get_token());
+    } catch (const std::exception& e) {
+      concluded = Internal(std::string("unexpected exception: ") + e.what());
+    } catch (...) {
+      concluded = Internal("unexpected non-standard exception");
+    }
+    if (!concluded.ok()) result = concluded;
+  }
   if (result.ok()) AddVersion(&*result);
   {
     std::lock_guard<std::mutex> lk(mu_);

@@ -29,6 +29,7 @@ const char* JobKindName(JobKind kind) {
     case JobKind::kMurs: return "murs";
     case JobKind::kRobust: return "robust";
     case JobKind::kMu: return "mu";
+    case JobKind::kDiagnose: return "diagnose";
   }
   return "unknown";
 }

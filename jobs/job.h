@@ -27,8 +27,8 @@
 namespace aeromu::jobs {
 
 /// The computations; the order is the IDL's JobKind (idl/aeromu.idl).
-enum class JobKind { kModes, kFrf, kFlutter, kMuval, kMurs, kRobust, kMu };
-inline constexpr JobKind kLastJobKind = JobKind::kMu;
+enum class JobKind { kModes, kFrf, kFlutter, kMuval, kMurs, kRobust, kMu, kDiagnose };
+inline constexpr JobKind kLastJobKind = JobKind::kDiagnose;
 
 /// "modes", "frf", ...: the CLI subcommands, also used in logs and messages.
 const char* JobKindName(JobKind kind);
@@ -116,18 +116,43 @@ StatusOr<robust::UncertaintyStructure> ParseStructure(std::string_view name);
 const char* RealisationName(robust::LftRealisation realisation);
 StatusOr<robust::LftRealisation> ParseRealisation(std::string_view name);
 
+/// diagnose: the sim-to-real gap diagnosis of the measured points
+/// (core/diagnosis/diagnose.h, docs/diagnosis.md). Names, not the core's enums,
+/// so that the wire carries the CLI's words and the kind names a bad one.
+struct DiagnosisSpec {
+  int averages = 1;  ///< Welch averages behind the coherence, 1..kMaxAverages.
+  std::vector<double> holdout_speeds_m_s;  ///< Kept out of every fit [m/s].
+  /// Effect names (diagnosis::EffectName), each once; empty = every effect.
+  std::vector<std::string> candidates;
+  bool hann_window = true;  ///< Model the H1 estimate's Hann window (false: the lines themselves).
+  std::string aero_correction = "per-mode";  ///< none | common | per-mode | per-term.
+  int aero_correction_degree = 1;            ///< 0..3.
+  bool aero_correction_motion_only = false;  ///< Not on the flap's own loads.
+  /// A measured flutter point quoted beside the before/after ones.
+  std::optional<double> measured_flutter_speed_m_s;
+  double measured_flutter_frequency_hz = 0.0;
+  std::string measured_flutter_kind = "onset";
+  int alpha_points = 24;  ///< Held-out points for alpha_required, 0..kMaxAlphaPoints (0: skip it).
+  std::string data_source = "data";  ///< The data file's name in error messages.
+  /// A chunk of a split diagnosis: the document of the `none` fit and the
+  /// candidates' fits, which the client merges and concludes (jobs::Conclude).
+  bool fits_only = false;
+  friend bool operator==(const DiagnosisSpec&, const DiagnosisSpec&) = default;
+};
+
 struct JobRequest {
   JobKind kind = JobKind::kModes;
   std::string model_toml;              ///< The model document (TOML); for kMu the matrix JSON.
   std::string model_source = "model";  ///< Its name in error messages (the file path).
   std::string model_hash;              ///< The client's content hash of model_toml; "" = not given.
   std::optional<aero::Theory> theory;  ///< Overrides the model's aero.theory.
-  std::vector<double> speeds_m_s;      ///< frf (one), flutter, murs, robust.
+  std::vector<double> speeds_m_s;      ///< frf (one), flutter, murs, robust; diagnose: its p-k (empty = default).
   std::vector<double> frequencies_hz;  ///< frf, murs.
   std::vector<std::string> sensors;    ///< frf, muval; empty = all.
-  std::vector<MeasuredPoint> measured;  ///< muval.
+  std::vector<MeasuredPoint> measured;  ///< muval, diagnose.
   UncertaintySpec uncertainty;         ///< muval, murs, robust.
   ValidationSpec validation;           ///< muval.
+  DiagnosisSpec diagnosis;             ///< diagnose.
   /// The sweep envelope the aerodynamic table is sized for: SplitJob gives every
   /// chunk of a sweep its whole job's lowest speed and highest frequency, so all
   /// chunks build the same table and their merge has the whole job's bits.
@@ -151,6 +176,7 @@ inline constexpr std::size_t kMaxModelBytes = 4u << 20;
 inline constexpr std::size_t kMaxAlphaNodes = 1024;
 inline constexpr int kMaxAlphaIntervals = 1000;
 inline constexpr int kMaxAverages = 1000000;
+inline constexpr int kMaxAlphaPoints = 100000;
 /// The aerodynamics are incompressible: beyond the speed of sound at sea level
 /// (340 m/s) they mean nothing, and the p-k would chase overflowing q.
 inline constexpr double kMaxSpeedMs = 340.0;

@@ -37,6 +37,15 @@ class PreparedJob {
   /// done so far, where the kind can tell (mu_val, mu_RS). Thread-safe.
   virtual StatusOr<nlohmann::json> Run(std::size_t begin, std::size_t end, std::stop_token stop,
                                        const PointProgress& on_point) const = 0;
+  /// Once, on the merged document of all points, before it is handed out:
+  /// what a kind computes from all its points together (diagnose: the pair
+  /// fits, the ranking, the written model). Reuses this preparation. Default:
+  /// nothing. Thread-safe.
+  virtual Status Conclude(nlohmann::json& merged, std::stop_token stop) const {
+    (void)merged;
+    (void)stop;
+    return Status::Ok();
+  }
 };
 
 struct JobKindSpec {
@@ -56,6 +65,13 @@ struct JobKindSpec {
   /// Splittable kinds: appends the points of `part`, a later chunk's document,
   /// to `merged`; `offset` = points of the chunks before it.
   Status (*merge)(nlohmann::json& merged, nlohmann::json& part, std::size_t offset) = nullptr;
+  /// Kinds with work after the merge: PreparedJob::Conclude for a client that
+  /// merged the documents of chunks run elsewhere (it prepares what it needs
+  /// itself). A document that is already concluded is left as it is.
+  Status (*conclude)(const JobRequest& request, nlohmann::json& merged, std::stop_token stop) = nullptr;
+  /// A client that splits automatically gives each server one chunk, not
+  /// several: every chunk repeats a costly preparation (diagnose: the `none` fit).
+  bool one_chunk_per_server = false;
 };
 
 /// The spec of `kind`; kInvalidArgument for a value outside JobKind.

@@ -11,6 +11,7 @@ namespace {
 
 const std::array<const JobKindSpec*, static_cast<std::size_t>(kLastJobKind) + 1> kTable = {
     &kinds::kModes, &kinds::kFrf, &kinds::kFlutter, &kinds::kMuval, &kinds::kMurs, &kinds::kRobust, &kinds::kMu,
+    &kinds::kDiagnose,
 };
 
 }  // namespace

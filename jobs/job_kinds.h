@@ -13,5 +13,6 @@ extern const JobKindSpec kMuval;    // robust_jobs.cc
 extern const JobKindSpec kMurs;     // robust_jobs.cc
 extern const JobKindSpec kRobust;   // robust_jobs.cc
 extern const JobKindSpec kMu;       // robust_jobs.cc
+extern const JobKindSpec kDiagnose; // diagnose_jobs.cc
 
 }  // namespace aeromu::jobs::kinds

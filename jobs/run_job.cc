@@ -39,7 +39,11 @@ StatusOr<nlohmann::json> RunJobDocument(const JobRequest& request, aero::AeroTab
                                         const PointProgress& on_point) {
   if (stop.stop_requested()) return Cancelled("cancelled before it started");
   AEROMU_ASSIGN_OR_RETURN(const std::unique_ptr<const PreparedJob> job, PrepareJob(request, cache));
-  StatusOr<nlohmann::json> doc = Guarded([&]() { return job->Run(0, job->points(), stop, on_point); });
+  StatusOr<nlohmann::json> doc = Guarded([&]() -> StatusOr<nlohmann::json> {
+    AEROMU_ASSIGN_OR_RETURN(nlohmann::json d, job->Run(0, job->points(), stop, on_point));
+    AEROMU_RETURN_IF_ERROR(job->Conclude(d, stop));
+    return d;
+  });
   if (doc.ok()) AddVersion(&*doc);
   return doc;
 }

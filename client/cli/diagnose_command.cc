@@ -5,7 +5,6 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +12,9 @@
 #include "core/common/decimal.h"
 #include "core/diagnosis/diagnose.h"
 #include "core/io/measured_frf.h"
+#include "jobs/diagnose_document.h"
+#include "jobs/diagnose_jobs.h"
+#include "jobs/run_job.h"
 #include "core/io/model_file.h"
 #include "core/io/model_writer.h"
 
@@ -21,8 +23,6 @@ namespace aeromu::cli {
 namespace {
 
 using nlohmann::json;
-
-json Num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 StatusOr<std::vector<double>> ParseSpeeds(const std::string& text) {
   std::vector<double> v;
@@ -57,138 +57,64 @@ StatusOr<diagnosis::MeasuredFlutter> ReadFlutter(const std::string& path) {
   return m;
 }
 
-json FlutterJson(const diagnosis::FlutterPoint& p) {
-  if (!p.found) return json(nullptr);
-  return {{"speed_m_s", p.speed_m_s}, {"frequency_hz", p.frequency_hz}};
-}
-
 }  // namespace
 
-json DiagnosisJson(const diagnosis::DiagnosisResult& r) {
-  const auto& d = r.data;
-  json j;
-  j["model"] = r.model_name;
-  j["theory"] = r.theory;
-  j["noise"] = {{"source", d.noise_source}, {"averages", d.averages}};
-  json speeds = json::array(), hold = json::array();
-  for (int i = 0; i < d.num_speeds(); ++i) (d.held_out[i] ? hold : speeds).push_back(d.speeds_m_s[i]);
-  j["training_speeds_m_s"] = speeds;
-  j["holdout_speeds_m_s"] = hold;
-  json cells = json::array();
-  for (const auto& c : r.cells)
-    cells.push_back({{"speed_m_s", c.speed_m_s}, {"sensor", d.sensor_names[c.sensor_row]}, {"f_lo_hz", c.f_lo_hz},
-                     {"f_hi_hz", c.f_hi_hz}, {"chi2", Num(c.chi2)}, {"frac", Num(c.frac)}, {"points", c.points}});
-  json poles = json::array();
-  for (const auto& p : r.poles)
-    poles.push_back({{"speed_m_s", p.speed_m_s}, {"mode", p.mode}, {"model_hz", Num(p.model_hz)},
-                     {"data_hz", Num(p.data_hz)}, {"model_damping", Num(p.model_damping)},
-                     {"data_damping", Num(p.data_damping)}, {"model_peak_hz", Num(p.fit_model_hz)},
-                     {"model_peak_damping", Num(p.fit_model_damping)}});
-  const auto& s = r.signatures;
-  j["where"] = {{"cells", cells},
-                {"poles", poles},
-                {"signatures",
-                 {{"k_collapse", s.k_collapse},
-                  {"omega_collapse", s.omega_collapse},
-                  {"common_output_factor", s.common_output_factor},
-                  {"phase_linear_in_f_s", s.phase_linear_in_f_s},
-                  {"magnitude_db_rms", s.magnitude_db_rms},
-                  {"phase_deg_rms", s.phase_deg_rms}}}};
-  json cand = json::array();
-  for (const auto& c : r.candidates) {
-    json params = json::object(), iv = json::object();
-    for (std::size_t k = 0; k < c.param_names.size(); ++k) {
-      params[c.param_names[k]] = c.values[k];
-      if (k < c.intervals.size()) iv[c.param_names[k]] = {c.intervals[k].first, c.intervals[k].second};
-    }
-    cand.push_back({{"effect", c.effect}, {"probability", c.probability}, {"params", params}, {"intervals", iv},
-                    {"held_out_chi2", Num(c.held_out_chi2)}, {"fit_chi2_eff", Num(c.fit_chi2_eff)},
-                    {"score", Num(c.score)}, {"converged", c.converged}, {"evidence", c.evidence}});
-  }
-  j["candidates"] = cand;
-  json hyp = json::array();
-  for (const auto& h : r.hypotheses)
-    hyp.push_back({{"effects", h.name}, {"score", Num(h.score)}, {"probability", h.probability},
-                   {"chi2_eff_per_point", Num(h.chi2_eff_per_point)}, {"held_out_chi2", Num(h.held_out_chi2)},
-                   {"params", h.params}});
-  j["hypotheses"] = hyp;
-  j["diagnosis"] = {{"effects", r.effects}, {"confounded_with", r.confounded_with}};
-  json sh;
-  sh["held_out_chi2"] = {{"before", Num(r.held_out_chi2.before)}, {"after", Num(r.held_out_chi2.after)}};
-  sh["held_out_chi2_windowed"] = {{"before", Num(r.held_out_chi2_windowed.before)},
-                                  {"after", Num(r.held_out_chi2_windowed.after)}};
-  sh["magnitude_db_rms"] = {{"before", Num(r.magnitude_db_rms.before)}, {"after", Num(r.magnitude_db_rms.after)}};
-  sh["phase_deg_rms"] = {{"before", Num(r.phase_deg_rms.before)}, {"after", Num(r.phase_deg_rms.after)}};
-  sh["one_minus_frac"] = {{"before", Num(r.one_minus_frac.before)}, {"after", Num(r.one_minus_frac.after)}};
-  sh["flutter"] = {{"before", FlutterJson(r.flutter_before)}, {"after", FlutterJson(r.flutter_after)}};
-  if (r.measured_flutter) {
-    const auto& m = *r.measured_flutter;
-    sh["flutter"]["measured"] = {{"speed_m_s", m.speed_m_s}, {"frequency_hz", m.frequency_hz}, {"kind", m.kind}};
-    auto err = [&](const diagnosis::FlutterPoint& p) {
-      return p.found ? json((p.speed_m_s - m.speed_m_s) / m.speed_m_s) : json(nullptr);
-    };
-    sh["flutter"]["relative_speed_error"] = {{"before", err(r.flutter_before)}, {"after", err(r.flutter_after)}};
-  }
-  if (r.alpha_required)
-    sh["alpha_required"] = {{"before", Num(r.alpha_required->before)}, {"after", Num(r.alpha_required->after)}};
-  else
-    sh["alpha_required"] = nullptr;
-  j["shrinkage"] = sh;
-  return j;
+// Comma list of effect names for --candidates (the job names a wrong one).
+std::vector<std::string> SplitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(item);
+  return out;
 }
 
 Status RunDiagnose(const DiagnoseArgs& a, std::ostream& out, std::ostream& err) {
-  AEROMU_ASSIGN_OR_RETURN(aeroelastic::WingModel model, io::ReadModelFile(a.model));
+  jobs::JobRequest req;
+  req.kind = jobs::JobKind::kDiagnose;
+  AEROMU_ASSIGN_OR_RETURN(req.model_toml, io::ReadTextFile(a.model, io::kMaxModelFileBytes));
+  req.model_source = a.model;
   AEROMU_ASSIGN_OR_RETURN(const std::string csv, io::ReadTextFile(a.data));
-  AEROMU_ASSIGN_OR_RETURN(const std::vector<io::MeasuredFrfRow> rows, io::ParseMeasuredFrf(csv, a.data));
-  diagnosis::DiagnosisOptions o;
+  AEROMU_ASSIGN_OR_RETURN(req.measured, io::ParseMeasuredFrf(csv, a.data));
+  jobs::DiagnosisSpec& d = req.diagnosis;
+  d.data_source = a.data;
   if (!a.theory.empty()) {
     AEROMU_ASSIGN_OR_RETURN(const aero::Theory t, aero::ParseTheory(a.theory));
-    o.forward.theory = t;
+    req.theory = t;
   }
   if (a.window == "none") {
-    o.forward.hann_window = false;
+    d.hann_window = false;
   } else if (a.window != "hann") {
     return InvalidArgument("--window \"" + a.window + "\": must be hann or none");
   }
-  if (a.aero_correction == "none") {
-    o.fit.aero_correction = diagnosis::AeroCorrectionForm::kNone;
-  } else if (a.aero_correction == "common") {
-    o.fit.aero_correction = diagnosis::AeroCorrectionForm::kCommon;
-  } else if (a.aero_correction == "per-mode") {
-    o.fit.aero_correction = diagnosis::AeroCorrectionForm::kPerMode;
-  } else if (a.aero_correction == "per-term") {
-    o.fit.aero_correction = diagnosis::AeroCorrectionForm::kPerTerm;
-  } else {
+  if (a.aero_correction != "none" && a.aero_correction != "common" && a.aero_correction != "per-mode" &&
+      a.aero_correction != "per-term")
     return InvalidArgument("--aero-correction \"" + a.aero_correction +
                            "\": must be none, common, per-mode or per-term");
-  }
-  o.fit.aero_correction_degree = a.aero_correction_degree;
-  o.fit.aero_correction_flap_loads = !a.aero_correction_motion_only;
-  o.data.averages = a.averages;
+  d.aero_correction = a.aero_correction;
+  d.aero_correction_degree = a.aero_correction_degree;
+  d.aero_correction_motion_only = a.aero_correction_motion_only;
+  d.averages = a.averages;
   if (a.averages == 0) {
-    o.data.averages = 1;
+    d.averages = 1;
     err << "aeromu: warning: no --averages: the noise is taken from the coherence of a single average\n";
   }
   if (!a.holdout.empty()) {
-    AEROMU_ASSIGN_OR_RETURN(o.data.holdout_speeds_m_s, ParseSpeeds(a.holdout));
+    AEROMU_ASSIGN_OR_RETURN(d.holdout_speeds_m_s, ParseSpeeds(a.holdout));
   }
+  if (!a.candidates.empty()) d.candidates = SplitList(a.candidates);
   if (!a.flutter.empty()) {
-    AEROMU_ASSIGN_OR_RETURN(o.measured_flutter, ReadFlutter(a.flutter));
+    AEROMU_ASSIGN_OR_RETURN(const diagnosis::MeasuredFlutter m, ReadFlutter(a.flutter));
+    d.measured_flutter_speed_m_s = m.speed_m_s;
+    d.measured_flutter_frequency_hz = m.frequency_hz;
+    d.measured_flutter_kind = m.kind;
   }
   if (!a.report.empty()) AEROMU_RETURN_IF_ERROR(CheckReportDir(a.report));
-  const int threads = std::max(1, a.threads);
-  o.parallel_for = [threads](int n, const std::function<void(int)>& body) {
-    std::atomic<int> next{0};
-    std::vector<std::thread> pool;
-    for (int t = 0; t < std::min(threads, n); ++t)
-      pool.emplace_back([&] {
-        for (int i; (i = next++) < n;) body(i);
-      });
-    for (auto& th : pool) th.join();
-  };
-  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisResult r, diagnosis::Diagnose(model, rows, o, a.data));
-  const json j = DiagnosisJson(r);
+  WhereArgs where = a.where;
+  where.embedded_threads = std::max(1, a.threads);
+  AEROMU_ASSIGN_OR_RETURN(const json doc, SubmitAndWait(req, where, "diagnose"));
+  // The result's detail gives the DiagnosisResult (the model written, the report's FRFs).
+  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisResult r, jobs::DiagnosisResultOf(req, doc));
+  const json j = jobs::PrintedDiagnosis(doc);
   if (!a.write_model.empty()) {
     std::string header = "Written by aeromu diagnose: " + a.model + " plus";
     for (const auto& e : r.effects) header += " " + e;
@@ -197,9 +123,10 @@ Status RunDiagnose(const DiagnoseArgs& a, std::ostream& out, std::ostream& err) 
   }
   if (!a.report.empty()) AEROMU_RETURN_IF_ERROR(WriteReport(a.report, r, j));
   if (a.json) {
-    out << j.dump() << std::endl;
-  } else {
-    out << "model: " << r.model_name << " (" << r.theory << ")\n";
+    std::string text;
+    AEROMU_RETURN_IF_ERROR(jobs::PrintDocument(j, &text));
+    out << text << std::endl;
+  } else {    out << "model: " << r.model_name << " (" << r.theory << ")\n";
     out << "diagnosis:";
     for (const auto& e : r.effects) out << " " << e;
     out << "\n\n effect               probability  held-out chi2\n";

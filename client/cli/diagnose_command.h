@@ -1,11 +1,13 @@
 // `aeromu diagnose` (the diagnose contract, docs/diagnosis.md): the sim-to-real
-// gap diagnosis of measured FRFs, run in this process with the candidate fits
-// spread over threads.
+// gap diagnosis of measured FRFs as a `diagnose` job (jobs/diagnose_jobs.h):
+// on the embedded executor (--threads workers) by default, or on the DDS
+// servers (--server auto | ID), the candidate fits split across them.
 #pragma once
 
 #include <iosfwd>
 #include <string>
 
+#include "client/cli/submit.h"
 #include "core/common/status.h"
 
 namespace aeromu::cli {
@@ -24,7 +26,9 @@ struct DiagnoseArgs {
   std::string aero_correction = "per-mode";
   int aero_correction_degree = 1;
   bool aero_correction_motion_only = false;
-  int threads = 2;
+  int threads = 2;             ///< Workers of the embedded executor (servers have their own).
+  std::string candidates;      ///< comma list of effect names; "" = every effect
+  WhereArgs where;             ///< --server, --dds-config, --domain, --timeout, --chunks
 };
 
 Status RunDiagnose(const DiagnoseArgs& args, std::ostream& out, std::ostream& err);

@@ -24,6 +24,7 @@
 #include "client/cli/outputs.h"
 #include "client/cli/progress_bar.h"
 #include "client/cli/ranges.h"
+#include "client/cli/submit.h"
 #include "client/cli/tables.h"
 #include "client/cli/uncertainty_io.h"
 #include "client/client.h"
@@ -283,14 +284,14 @@ void AddCommonOptions(CLI::App* sub, Args& a) {
   sub->add_option("--mat", a.files.mat, "Also write the result as a MATLAB struct to FILE.mat");
 }
 
-// Embedded unless a server, a DDS configuration or CYCLONEDDS_URI is given.
-aeromu::client::ClientOptions ClientOptionsFor(const Args& a) {
-  aeromu::client::ClientOptions o;
-  const char* uri = std::getenv("CYCLONEDDS_URI");
-  o.embedded = a.server.empty() && a.dds_config.empty() && (uri == nullptr || *uri == '\0');
-  o.dds_config = a.dds_config;
-  o.domain = a.domain;
-  return o;
+aeromu::cli::WhereArgs WhereFor(const Args& a) {
+  aeromu::cli::WhereArgs w;
+  w.server = a.server;
+  w.dds_config = a.dds_config;
+  w.domain = a.domain;
+  w.timeout_s = a.timeout_s;
+  w.chunks = a.chunks;
+  return w;
 }
 
 // The request fields every command shares: the model document and the common options.
@@ -317,40 +318,8 @@ int Run(const Command& cmd, const Args& a) {
   if (cmd.kind == JobKind::kFrf) files.data = a.data;
   if (Status s = aeromu::cli::CheckOutputFiles(files); !s.ok()) return Fail(s);
 
-  auto client = aeromu::client::Client::Create(ClientOptionsFor(a));
-  if (!client.ok()) {
-    const Status& s = client.status();
-    return Fail(Status(s.code(), (a.dds_config.empty() ? std::string() : "--dds-config " + a.dds_config + ": ") +
-                                     s.message()));
-  }
-  const std::string where = client->embedded() ? "on the embedded local server" : "on the DDS servers";
-  aeromu::cli::ProgressBar bar(true, std::string(cmd.name) + " " + where);
-  aeromu::client::SubmitOptions so;
-  so.target = a.server.empty() ? aeromu::client::kAutoTarget : a.server;
-  so.timeout = std::chrono::milliseconds(static_cast<int64_t>(a.timeout_s * 1000.0));
-  so.max_chunks = a.chunks;
-  so.on_progress = [&bar](const aeromu::client::Progress& p) { bar.Update(p); };
-  auto handle = client->Submit(req, so);
-  if (!handle.ok()) return Fail(handle.status());
-  // Wait in slices so the bar's clock ticks; the job's own timeout bounds this.
-  aeromu::StatusOr<nlohmann::json> result = Status(StatusCode::kInternal, "unset");
-  for (;;) {
-    result = handle->WaitDocument(std::chrono::steady_clock::now() + std::chrono::milliseconds(200));
-    if (result.ok()) break;
-    if (handle->done()) {
-      result = handle->WaitDocument(std::chrono::steady_clock::time_point::max());  // the job's own status
-      break;
-    }
-    bar.Tick();
-  }
-  bar.Clear();
-  if (!result.ok()) {
-    Status s = result.status();
-    if (s.code() == StatusCode::kDeadlineExceeded && !client->embedded())
-      s = Status(s.code(), s.message() + " (--server " + so.target + ", --timeout " +
-                               std::to_string(static_cast<int>(a.timeout_s)) + " s)");
-    return Fail(s);
-  }
+  const aeromu::StatusOr<nlohmann::json> result = aeromu::cli::SubmitAndWait(req, WhereFor(a), cmd.name);
+  if (!result.ok()) return Fail(result.status());
   const nlohmann::json& doc = *result;  // parsed once, by the client, from each server's reply
   if (a.json) {
     std::string text;
@@ -446,7 +415,18 @@ int main(int argc, char** argv) {
                        "Polynomial degree in k of that correction (default 1)")->check(CLI::Range(0, 3));
   diagnose->add_flag("--aero-correction-motion-only", diag.aero_correction_motion_only,
                      "Correct only the motion-induced loads A, not the flap's own loads a");
-  diagnose->add_option("--threads", diag.threads, "Threads for the candidate fits (default 2)")->check(CLI::Range(1, 64));
+  diagnose->add_option("--threads", diag.threads,
+                       "Workers of the embedded executor for the candidate fits (default 2; servers have their own)")
+      ->check(CLI::Range(1, 64));
+  diagnose->add_option("--candidates", diag.candidates,
+                       "Candidate effects to fit, comma list (default: every effect)");
+  diagnose->add_option("--server", diag.where.server, "auto | SERVER-ID: run on the live DDS servers (default: embedded)");
+  diagnose->add_option("--dds-config", diag.where.dds_config, "Cyclone DDS XML configuration file (default: CYCLONEDDS_URI)");
+  diagnose->add_option("--domain", diag.where.domain, "DDS domain id of the servers")->check(CLI::Range(0, 230));
+  diag.where.timeout_s = 86400.0;  // a diagnosis of a large data set takes long: a day, not 2 minutes
+  diagnose->add_option("--timeout", diag.where.timeout_s, "Give up after this many seconds [s]")->check(kTimeout);
+  diagnose->add_option("--chunks", diag.where.chunks, "Split the candidate fits into at most N chunks (0 = automatic)")
+      ->check(kNonNegative);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -211,6 +211,8 @@ void PrintTable(jobs::JobKind kind, const nlohmann::json& r, std::ostream& os) {
         }
       }
       break;
+    case JobKind::kDiagnose:  // its own table: client/cli/diagnose_command.cc
+      break;
     case JobKind::kMu:
       os << "mu upper bound " << F("%.6g", r["upper"]) << ", lower bound "
          << F("%.6g", r["lower"]) << "\n";

@@ -107,48 +107,87 @@ void ForEach(const aero::ParallelFor& pf, int n, const std::function<void(int)>&
 
 }  // namespace
 
-StatusOr<DiagnosisResult> Diagnose(const aeroelastic::WingModel& model, const std::vector<io::MeasuredFrfRow>& rows,
-                                   const DiagnosisOptions& o, const std::string& source) {
-  DiagnosisResult res;
+StatusOr<DiagnosisSetup> SetUpDiagnosis(const aeroelastic::WingModel& model,
+                                        const std::vector<io::MeasuredFrfRow>& rows, const DiagnosisOptions& o,
+                                        const std::string& source) {
+  DiagnosisSetup s;
+  s.model = model;
   std::vector<std::string> sensors;
-  for (const auto& s : model.structure.sensors) sensors.push_back(s.name);
-  AEROMU_ASSIGN_OR_RETURN(res.data, BuildDataSet(rows, sensors, o.data, source));
-  const DataSet& d = res.data;
+  for (const auto& sensor : model.structure.sensors) sensors.push_back(sensor.name);
+  AEROMU_ASSIGN_OR_RETURN(DataSet data, BuildDataSet(rows, sensors, o.data, source));
+  s.data = std::make_shared<const DataSet>(std::move(data));
+  const DataSet& d = *s.data;
   ForwardOptions fwd = o.forward;
   fwd.sample_decomposition = fwd.sample_decomposition || o.fit.aero_correction == AeroCorrectionForm::kPerTerm;
-  AEROMU_ASSIGN_OR_RETURN(const ForwardModel fm, ForwardModel::Create(model, d, fwd));
-  res.model_name = model.name;
-  res.theory = aero::TheoryName(o.forward.theory ? *o.forward.theory : model.aero.theory);
-  res.measured_flutter = o.measured_flutter;
-  res.b_ref = fm.nominal_system().system.b_ref;
-  const std::vector<bool> all(d.num_speeds(), true);
-  const aeroelastic::AeroelasticSystem& nominal = fm.nominal_system().system;
+  AEROMU_ASSIGN_OR_RETURN(ForwardModel fm, ForwardModel::Create(model, d, fwd));
+  s.forward = std::make_shared<const ForwardModel>(std::move(fm));
+  s.model_name = model.name;
+  s.theory = aero::TheoryName(o.forward.theory ? *o.forward.theory : model.aero.theory);
+  const aeroelastic::AeroelasticSystem& nominal = s.forward->nominal_system().system;
+  s.b_ref = nominal.b_ref;
 
   // WHERE: the nominal model as the H1 estimate sees it.
-  std::vector<std::complex<double>> windowed;
-  AEROMU_RETURN_IF_ERROR(fm.Predict(nominal, {}, all, &windowed));
-  res.cells = ResidualCells(d, windowed, BandEdges(d));
-  res.poles = ComparePoles(d, windowed, nominal);
-  res.signatures = ComputeSignatures(d, windowed, nominal.b_ref);
+  const std::vector<bool> all(d.num_speeds(), true);
+  AEROMU_RETURN_IF_ERROR(s.forward->Predict(nominal, {}, all, &s.windowed));
+  s.cells = ResidualCells(d, s.windowed, BandEdges(d));
+  s.poles = ComparePoles(d, s.windowed, nominal);
+  s.signatures = ComputeSignatures(d, s.windowed, nominal.b_ref);
+  return s;
+}
 
-  // WHICH: none and every single candidate.
-  // `none` first: every other hypothesis starts from its nuisance (frequency
-  // factors, aerodynamic correction), so that it cannot end worse than `none`.
-  std::vector<FitResult> done;
-  {
-    AEROMU_ASSIGN_OR_RETURN(FitResult none, FitHypothesis(fm, Hypothesis{}, o.fit));
-    done.push_back(std::move(none));
-  }
+StatusOr<FitResult> FitNone(const DiagnosisSetup& s, const DiagnosisOptions& o) {
+  return FitHypothesis(*s.forward, Hypothesis{}, o.fit);
+}
+
+namespace {
+
+// `none` first: every other hypothesis starts from its nuisance (frequency
+// factors, aerodynamic correction), so that it cannot end worse than `none`.
+FitOptions WarmStart(const DiagnosisOptions& o, const FitResult& none) {
   FitOptions warm = o.fit;
-  warm.start_omega_factors = done[0].omega_factors;
-  warm.start_correction = done[0].aero_correction;
+  warm.start_omega_factors = none.omega_factors;
+  warm.start_correction = none.aero_correction;
+  return warm;
+}
+
+}  // namespace
+
+std::vector<FitResult> FitSingles(const DiagnosisSetup& s, const FitResult& none, const DiagnosisOptions& o,
+                                  std::size_t begin, std::size_t end) {
+  end = std::min(end, o.candidates.size());
+  begin = std::min(begin, end);
+  const FitOptions warm = WarmStart(o, none);
   std::vector<Hypothesis> singles;
-  for (Effect e : o.candidates) singles.push_back(Hypothesis{{e}});
+  for (std::size_t i = begin; i < end; ++i) singles.push_back(Hypothesis{{o.candidates[i]}});
   std::vector<StatusOr<FitResult>> fits(singles.size(), Status(StatusCode::kInternal, "not run"));
   ForEach(o.parallel_for, static_cast<int>(singles.size()),
-          [&](int i) { fits[i] = FitHypothesis(fm, singles[i], warm); });
+          [&](int i) { fits[i] = FitHypothesis(*s.forward, singles[i], warm); });
+  std::vector<FitResult> done;
   for (auto& f : fits)
     if (f.ok()) done.push_back(std::move(*f));
+  return done;
+}
+
+StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector<FitResult> done,
+                                            const DiagnosisOptions& o) {
+  if (done.empty() || !done[0].hypothesis.effects.empty())
+    return InvalidArgument("ConcludeDiagnosis: the fits must start with `none`");
+  const aeroelastic::WingModel& model = s.model;
+  const ForwardModel& fm = *s.forward;
+  DiagnosisResult res;
+  res.data = *s.data;
+  const DataSet& d = res.data;
+  res.model_name = s.model_name;
+  res.theory = s.theory;
+  res.measured_flutter = o.measured_flutter;
+  res.b_ref = s.b_ref;
+  res.cells = s.cells;
+  res.poles = s.poles;
+  res.signatures = s.signatures;
+  const std::vector<std::complex<double>>& windowed = s.windowed;
+  const std::vector<bool> all(d.num_speeds(), true);
+  const aeroelastic::AeroelasticSystem& nominal = fm.nominal_system().system;
+  const FitOptions warm = WarmStart(o, done[0]);
   const int n_all = done[0].n_train + done[0].n_holdout;
   auto score = [&](const FitResult& f) {
     return std::log((f.chi2_train + f.chi2_holdout) / n_all) + f.n_params * o.param_penalty +
@@ -308,6 +347,19 @@ StatusOr<DiagnosisResult> Diagnose(const aeroelastic::WingModel& model, const st
   });
   if (ab && aa) res.alpha_required = BeforeAfter{*ab, *aa};
   return res;
+}
+
+StatusOr<DiagnosisResult> Diagnose(const aeroelastic::WingModel& model, const std::vector<io::MeasuredFrfRow>& rows,
+                                   const DiagnosisOptions& o, const std::string& source) {
+  AEROMU_ASSIGN_OR_RETURN(const DiagnosisSetup setup, SetUpDiagnosis(model, rows, o, source));
+  std::vector<FitResult> fits;
+  {
+    AEROMU_ASSIGN_OR_RETURN(FitResult none, FitNone(setup, o));
+    fits.push_back(std::move(none));
+  }
+  std::vector<FitResult> singles = FitSingles(setup, fits[0], o, 0, o.candidates.size());
+  fits.insert(fits.end(), std::make_move_iterator(singles.begin()), std::make_move_iterator(singles.end()));
+  return ConcludeDiagnosis(setup, std::move(fits), o);
 }
 
 }  // namespace aeromu::diagnosis

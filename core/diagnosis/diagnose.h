@@ -12,8 +12,16 @@
 // must not be blamed on an effect). Probabilities are exp(-kappa (s - s_min)),
 // normalised; delta, kappa and the `unexplained` thresholds are calibrated on
 // development cases of the virtual tunnel, never on its sealed set.
+//
+// Diagnose runs four stages with value types in and out, which the job layer
+// (jobs/diagnose_jobs.cc) also runs apart, the single-candidate fits spread
+// over workers or servers: SetUpDiagnosis (data set, forward model, WHERE),
+// FitNone, FitSingles over any range of the candidates, ConcludeDiagnosis.
+// Every stage is deterministic, so the stages run apart give Diagnose's bits.
 #pragma once
 
+#include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -116,6 +124,41 @@ struct DiagnosisResult {
   std::vector<std::complex<double>> fit_before, fit_after;      ///< The fits' predictions (window, nuisance).
 };
 
+/// What every later stage starts from: the data set, the forward model and
+/// WHERE the nominal model disagrees. Copies share the data set and the model.
+struct DiagnosisSetup {
+  aeroelastic::WingModel model;           ///< The nominal model as given.
+  std::shared_ptr<const DataSet> data;    ///< Shared: the forward model points into it.
+  std::shared_ptr<const ForwardModel> forward;
+  std::string model_name, theory;
+  double b_ref = 1.0;  ///< Semichord of k = omega b / u [m].
+  std::vector<std::complex<double>> windowed;  ///< The nominal model as the H1 estimate sees it, per point.
+  std::vector<Cell> cells;
+  std::vector<PoleComparison> poles;
+  Signatures signatures;
+};
+
+StatusOr<DiagnosisSetup> SetUpDiagnosis(const aeroelastic::WingModel& model,
+                                        const std::vector<io::MeasuredFrfRow>& rows, const DiagnosisOptions& options,
+                                        const std::string& source = "data");
+
+/// The `none` hypothesis: the nuisance alone (frequency factors, aerodynamic
+/// correction). Every other hypothesis starts from it.
+StatusOr<FitResult> FitNone(const DiagnosisSetup& setup, const DiagnosisOptions& options);
+
+/// The single-candidate hypotheses options.candidates[begin, end), started from
+/// `none`, in candidate order; a fit that fails is left out (options.parallel_for
+/// runs them).
+std::vector<FitResult> FitSingles(const DiagnosisSetup& setup, const FitResult& none, const DiagnosisOptions& options,
+                                  std::size_t begin, std::size_t end);
+
+/// WHICH and HOW FAR from the fitted hypotheses, `none` first and then the
+/// singles in candidate order: the pair fit(s) of the best single with the
+/// runners-up, ranking and probabilities, the written model, before/after.
+StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& setup, std::vector<FitResult> fits,
+                                            const DiagnosisOptions& options);
+
+/// The four stages in one call.
 StatusOr<DiagnosisResult> Diagnose(const aeroelastic::WingModel& model, const std::vector<io::MeasuredFrfRow>& rows,
                                    const DiagnosisOptions& options, const std::string& source = "data");
 

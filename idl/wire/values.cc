@@ -27,6 +27,7 @@ AEROMU_SAME(aeromu_JOB_MUVAL, jobs::JobKind::kMuval);
 AEROMU_SAME(aeromu_JOB_MURS, jobs::JobKind::kMurs);
 AEROMU_SAME(aeromu_JOB_ROBUST, jobs::JobKind::kRobust);
 AEROMU_SAME(aeromu_JOB_MU, jobs::JobKind::kMu);
+AEROMU_SAME(aeromu_JOB_DIAGNOSE, jobs::JobKind::kDiagnose);
 AEROMU_SAME(aeromu_COEFFICIENTS_PAPER, jobs::CoefficientSet::kPaper);
 AEROMU_SAME(aeromu_COEFFICIENTS_ALL, jobs::CoefficientSet::kAll);
 AEROMU_SAME(aeromu_COEFFICIENTS_LISTED, jobs::CoefficientSet::kListed);
@@ -43,7 +44,7 @@ AEROMU_SAME(aeromu_SERVER_STOPPING, ServerState::kStopping);
 // theories, structures and realisations, the switches below, which -Wswitch
 // points at when the core enum grows).
 constexpr auto kLastStatus = aeromu_STATUS_INTERNAL;
-constexpr auto kLastKind = aeromu_JOB_MU;
+constexpr auto kLastKind = aeromu_JOB_DIAGNOSE;
 constexpr auto kLastTheory = aeromu_THEORY_DLM;
 constexpr auto kLastStructure = aeromu_STRUCTURE_MODAL_PARTICIPATION;
 constexpr auto kLastCoefficientSet = aeromu_COEFFICIENTS_LISTED;
@@ -392,6 +393,51 @@ StatusOr<jobs::ValidationSpec> GetValidation(const aeromu_ValidationSettings& c)
   return v;
 }
 
+// Values travel as given (the diagnose kind's check names bad ones); names
+// beyond their bound are refused here, naming the field.
+Status PutDiagnosis(const jobs::DiagnosisSpec& d, aeromu_DiagnosisSettings& c, CSample<aeromu_JobRequest>* out) {
+  c.averages = d.averages;
+  AEROMU_RETURN_IF_ERROR(
+      CheckCount("JobRequest.diagnosis.holdout_speeds_m_s", d.holdout_speeds_m_s.size(), kMaxSweepPoints));
+  Borrow(c.holdout_speeds_m_s, d.holdout_speeds_m_s);
+  AEROMU_RETURN_IF_ERROR(PutNames("JobRequest.diagnosis.candidates", d.candidates, kMaxCandidates, c.candidates, out));
+  c.hann_window = d.hann_window;
+  AEROMU_RETURN_IF_ERROR(PutString("JobRequest.diagnosis.aero_correction", d.aero_correction, c.aero_correction));
+  c.aero_correction_degree = d.aero_correction_degree;
+  c.aero_correction_motion_only = d.aero_correction_motion_only;
+  c.has_measured_flutter = d.measured_flutter_speed_m_s.has_value();
+  c.measured_flutter_speed_m_s = d.measured_flutter_speed_m_s.value_or(0.0);
+  c.measured_flutter_frequency_hz = d.measured_flutter_frequency_hz;
+  AEROMU_RETURN_IF_ERROR(
+      PutString("JobRequest.diagnosis.measured_flutter_kind", d.measured_flutter_kind, c.measured_flutter_kind));
+  c.alpha_points = d.alpha_points;
+  // A name for error messages only: cut rather than refused.
+  AEROMU_RETURN_IF_ERROR(PutString("JobRequest.diagnosis.data_source", BoundedText(d.data_source, kMaxSourceLength),
+                                   c.data_source));
+  c.fits_only = d.fits_only;
+  return Status::Ok();
+}
+
+StatusOr<jobs::DiagnosisSpec> GetDiagnosis(const aeromu_DiagnosisSettings& c) {
+  jobs::DiagnosisSpec d;
+  d.averages = c.averages;
+  AEROMU_RETURN_IF_ERROR(
+      CheckCount("JobRequest.diagnosis.holdout_speeds_m_s", c.holdout_speeds_m_s._length, kMaxSweepPoints));
+  d.holdout_speeds_m_s = CopySeq(c.holdout_speeds_m_s._buffer, c.holdout_speeds_m_s._length);
+  AEROMU_ASSIGN_OR_RETURN(d.candidates, GetNames("JobRequest.diagnosis.candidates", c.candidates, kMaxCandidates));
+  d.hann_window = c.hann_window;
+  d.aero_correction = GetString(c.aero_correction);
+  d.aero_correction_degree = c.aero_correction_degree;
+  d.aero_correction_motion_only = c.aero_correction_motion_only;
+  if (c.has_measured_flutter) d.measured_flutter_speed_m_s = c.measured_flutter_speed_m_s;
+  d.measured_flutter_frequency_hz = c.measured_flutter_frequency_hz;
+  d.measured_flutter_kind = GetString(c.measured_flutter_kind);
+  d.alpha_points = c.alpha_points;
+  d.data_source = GetString(c.data_source);
+  d.fits_only = c.fits_only;
+  return d;
+}
+
 // The job layer's name for a model without one (the wire's empty model_source).
 constexpr const char* kDefaultModelSource = "model_document";
 
@@ -435,6 +481,7 @@ Status ToC(const JobRequestValue& v, CSample<aeromu_JobRequest>* out) {
   AEROMU_RETURN_IF_ERROR(
       PutString("JobRequest.model_source", BoundedText(j.model_source, kMaxSourceLength), c.model_source));
   AEROMU_RETURN_IF_ERROR(PutValidation(j.validation, c.validation));
+  AEROMU_RETURN_IF_ERROR(PutDiagnosis(j.diagnosis, c.diagnosis, out));
   return Status::Ok();
 }
 
@@ -469,6 +516,7 @@ StatusOr<JobRequestValue> FromC(const aeromu_JobRequest& c) {
   j.model_source = GetString(c.model_source);
   if (j.model_source.empty()) j.model_source = kDefaultModelSource;
   AEROMU_ASSIGN_OR_RETURN(j.validation, GetValidation(c.validation));
+  AEROMU_ASSIGN_OR_RETURN(j.diagnosis, GetDiagnosis(c.diagnosis));
   return v;
 }
 

@@ -37,6 +37,7 @@ inline constexpr size_t kMaxResultArrays = aeromu_MAX_RESULT_ARRAYS;
 inline constexpr size_t kMaxArrayDoubles = aeromu_MAX_ARRAY_DOUBLES;
 inline constexpr size_t kMaxSourceLength = aeromu_MAX_SOURCE_LENGTH;
 inline constexpr size_t kMaxAlphaNodes = aeromu_MAX_ALPHA_NODES;
+inline constexpr size_t kMaxCandidates = aeromu_MAX_CANDIDATES;
 
 // ---- topic names -------------------------------------------------------------
 inline constexpr const char* kJobRequestTopic = "aeromu/job/request";

@@ -530,11 +530,11 @@ TEST(WireValues, FromCRangeChecksEveryEnum) {
   const JobRequestValue typical = TypicalRequest();  // the sample borrows from it: keep it alive
   CSample<aeromu_JobRequest> req;
   ASSERT_TRUE(ToC(typical, &req).ok());
-  for (int64_t bad : {int64_t{aeromu_JOB_MU} + 1, int64_t{UINT32_MAX}}) {
+  for (int64_t bad : {int64_t{aeromu_JOB_DIAGNOSE} + 1, int64_t{UINT32_MAX}}) {
     ExpectFromCRejects(req, [](aeromu_JobRequest& c, int64_t x) { SetRaw(c.kind, static_cast<uint32_t>(x)); }, bad,
                        "JobRequest.kind");
   }
-  req.c().kind = aeromu_JOB_MU;
+  req.c().kind = aeromu_JOB_DIAGNOSE;
   for (int64_t bad : {int64_t{aeromu_THEORY_DLM} + 1, int64_t{UINT32_MAX}}) {
     ExpectFromCRejects(req, [](aeromu_JobRequest& c, int64_t x) { SetRaw(c.theory, static_cast<uint32_t>(x)); }, bad,
                        "JobRequest.theory");
@@ -573,7 +573,7 @@ TEST(WireValues, FromCRangeChecksEveryEnum) {
   req.c().validation.weight_grouping = aeromu_WEIGHTS_PER_MODE;
   StatusOr<JobRequestValue> last = FromC(req.c());
   ASSERT_TRUE(last.ok()) << last.status();
-  EXPECT_EQ(last->job.kind, jobs::JobKind::kMu);
+  EXPECT_EQ(last->job.kind, jobs::JobKind::kDiagnose);
   EXPECT_EQ(last->job.theory, aero::Theory::kDlm);
   EXPECT_EQ(last->job.uncertainty.structure, robust::UncertaintyStructure::kModalParticipation);
   EXPECT_EQ(last->job.uncertainty.realisation, robust::LftRealisation::kPaper);
@@ -604,9 +604,9 @@ TEST(WireValues, ToCRefusesOutOfRangeEnumsByName) {
   };
   {
     JobRequestValue v = TypicalRequest();
-    v.job.kind = static_cast<jobs::JobKind>(7);
+    v.job.kind = static_cast<jobs::JobKind>(8);
     CSample<aeromu_JobRequest> c;
-    expect(ToC(v, &c), "JobRequest.kind: unknown value 7");
+    expect(ToC(v, &c), "JobRequest.kind: unknown value 8");
   }
   {
     JobRequestValue v = TypicalRequest();

@@ -1,0 +1,254 @@
+#include "jobs/diagnose_jobs.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/common/format.h"
+#include "core/io/model_file.h"
+#include "jobs/chunking.h"
+#include "jobs/diagnose_document.h"
+#include "jobs/job_common.h"
+#include "jobs/job_kinds.h"
+
+namespace aeromu::jobs {
+
+using nlohmann::json;
+
+namespace {
+
+// The CLI's --aero-correction words.
+StatusOr<diagnosis::AeroCorrectionForm> ParseAeroCorrection(const std::string& s) {
+  if (s == "none") return diagnosis::AeroCorrectionForm::kNone;
+  if (s == "common") return diagnosis::AeroCorrectionForm::kCommon;
+  if (s == "per-mode") return diagnosis::AeroCorrectionForm::kPerMode;
+  if (s == "per-term") return diagnosis::AeroCorrectionForm::kPerTerm;
+  return InvalidArgument("diagnosis.aero_correction = \"" + s + "\": must be none, common, per-mode or per-term");
+}
+
+std::string EffectList() {
+  std::string out;
+  for (diagnosis::Effect e : diagnosis::AllEffects()) out += (out.empty() ? "" : ", ") + std::string(diagnosis::EffectName(e));
+  return out;
+}
+
+// The candidate names of the request, every effect when it lists none.
+std::vector<std::string> CandidateNames(const JobRequest& r) {
+  if (!r.diagnosis.candidates.empty()) return r.diagnosis.candidates;
+  std::vector<std::string> out;
+  for (diagnosis::Effect e : diagnosis::AllEffects()) out.push_back(diagnosis::EffectName(e));
+  return out;
+}
+
+Status CheckDiagnose(const JobRequest& r) {
+  const DiagnosisSpec& s = r.diagnosis;
+  if (r.measured.empty()) return InvalidArgument("diagnose: measured: no data points");
+  if (!r.frequencies_hz.empty())
+    return InvalidArgument("diagnose: frequencies_hz: not used (the data's lines are diagnosed); send none");
+  if (!r.sensors.empty())
+    return InvalidArgument("diagnose: sensors: not used (every sensor of the data is diagnosed); send none");
+  if (!r.speeds_m_s.empty()) AEROMU_RETURN_IF_ERROR(CheckSpeeds(r.speeds_m_s, "speeds_m_s (flutter)", kMaxSpeeds));
+  if (s.averages < 1 || s.averages > kMaxAverages)
+    return InvalidArgument("diagnosis.averages = " + std::to_string(s.averages) + ": must be 1.." +
+                           std::to_string(kMaxAverages));
+  if (s.holdout_speeds_m_s.size() > kMaxSpeeds)
+    return InvalidArgument("diagnosis.holdout_speeds_m_s: " + std::to_string(s.holdout_speeds_m_s.size()) +
+                           " speeds exceed the limit of " + std::to_string(kMaxSpeeds));
+  for (std::size_t i = 0; i < s.holdout_speeds_m_s.size(); ++i) {
+    const double u = s.holdout_speeds_m_s[i];
+    if (!std::isfinite(u) || u <= 0.0 || u > kMaxSpeedMs)
+      return InvalidValue("diagnosis.holdout_speeds_m_s[" + std::to_string(i) + "]", u,
+                          "must be a speed in (0, " + FormatNumber(kMaxSpeedMs) + "] m/s");
+  }
+  for (std::size_t i = 0; i < s.candidates.size(); ++i) {
+    const std::string field = "diagnosis.candidates[" + std::to_string(i) + "] = \"" + s.candidates[i] + "\"";
+    if (!diagnosis::ParseEffect(s.candidates[i]).ok())
+      return InvalidArgument(field + ": not a candidate effect (" + EffectList() + ")");
+    if (std::find(s.candidates.begin(), s.candidates.begin() + static_cast<std::ptrdiff_t>(i), s.candidates[i]) !=
+        s.candidates.begin() + static_cast<std::ptrdiff_t>(i))
+      return InvalidArgument(field + ": listed twice");
+  }
+  AEROMU_RETURN_IF_ERROR(ParseAeroCorrection(s.aero_correction).status());
+  if (s.aero_correction_degree < 0 || s.aero_correction_degree > 3)
+    return InvalidArgument("diagnosis.aero_correction_degree = " + std::to_string(s.aero_correction_degree) +
+                           ": must be 0..3");
+  if (s.measured_flutter_speed_m_s) {
+    const double u = *s.measured_flutter_speed_m_s, f = s.measured_flutter_frequency_hz;
+    if (!std::isfinite(u) || u <= 0.0) return InvalidValue("diagnosis.measured_flutter_speed_m_s", u, "must be > 0");
+    if (!std::isfinite(f) || f <= 0.0) return InvalidValue("diagnosis.measured_flutter_frequency_hz", f, "must be > 0");
+    if (s.measured_flutter_kind.size() > 64)
+      return InvalidArgument("diagnosis.measured_flutter_kind: " + std::to_string(s.measured_flutter_kind.size()) +
+                             " bytes exceed the limit of 64");
+  }
+  if (s.alpha_points < 0 || s.alpha_points > kMaxAlphaPoints)
+    return InvalidArgument("diagnosis.alpha_points = " + std::to_string(s.alpha_points) + ": must be 0.." +
+                           std::to_string(kMaxAlphaPoints));
+  return Status::Ok();
+}
+
+// The setup and `none`, as every chunk computes them.
+StatusOr<diagnosis::DiagnosisSetup> SetUp(const JobRequest& r, const diagnosis::DiagnosisOptions& o) {
+  AEROMU_ASSIGN_OR_RETURN(const Prepared p, PrepareModel(r));
+  return diagnosis::SetUpDiagnosis(p.model, r.measured, o, r.diagnosis.data_source);
+}
+
+// The merged fits document of `setup` concluded into the result document
+// (the chunks' provenance, e.g. the version, kept).
+Status ConcludeFits(const diagnosis::DiagnosisSetup& setup, diagnosis::DiagnosisOptions o, json& doc) {
+  if (!doc.contains("none") || !doc.contains("fits") || !doc["fits"].is_array())
+    return InvalidArgument("diagnose: the merged document has no \"none\" and \"fits\"");
+  std::vector<diagnosis::FitResult> fits;
+  AEROMU_ASSIGN_OR_RETURN(diagnosis::FitResult none, ReadFit(doc["none"]));
+  fits.push_back(std::move(none));
+  for (const json& f : doc["fits"]) {
+    AEROMU_ASSIGN_OR_RETURN(diagnosis::FitResult fit, ReadFit(f));
+    fits.push_back(std::move(fit));
+  }
+  // The pair fit(s) and the four before/after figures on this job's helpers.
+  o.parallel_for = TableParallelFor();
+  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisResult r, diagnosis::ConcludeDiagnosis(setup, std::move(fits), o));
+  json out = DiagnosisDocument(r);
+  if (doc.contains("provenance")) out["provenance"] = std::move(doc["provenance"]);
+  doc = std::move(out);
+  return Status::Ok();
+}
+
+class DiagnoseJob final : public PreparedJob {
+ public:
+  DiagnoseJob(diagnosis::DiagnosisSetup setup, diagnosis::FitResult none, diagnosis::DiagnosisOptions o,
+              bool fits_only)
+      : setup_(std::move(setup)), none_(FitJson(none)), none_fit_(std::move(none)), o_(std::move(o)),
+        fits_only_(fits_only) {}
+
+  std::size_t points() const override { return o_.candidates.size(); }
+  // Re and im of every data point, at least "0," each, per FRF in the document.
+  std::size_t MinResultBytes() const override {
+    const std::size_t frfs = fits_only_ ? points() + 1 : 4;
+    return frfs * setup_.data->points.size() * 4;
+  }
+
+  StatusOr<json> Run(std::size_t begin, std::size_t end, std::stop_token stop,
+                     const PointProgress& on_point) const override {
+    json fits = json::array();
+    for (std::size_t i = begin; i < end; ++i) {
+      if (stop.stop_requested()) return Cancelled("cancelled at candidate " + std::to_string(i));
+      // One candidate per call: the executor's workers spread the candidates.
+      for (const diagnosis::FitResult& f : diagnosis::FitSingles(setup_, none_fit_, o_, i, i + 1))
+        fits.push_back(FitJson(f));
+      if (on_point) on_point(i + 1 - begin);
+    }
+    return json{{"none", none_}, {"fits", std::move(fits)}};
+  }
+
+  Status Conclude(json& merged, std::stop_token stop) const override {
+    if (fits_only_) return Status::Ok();  // a chunk: its client concludes
+    if (stop.stop_requested()) return Cancelled("cancelled before the conclusion");
+    return ConcludeFits(setup_, o_, merged);
+  }
+
+ private:
+  const diagnosis::DiagnosisSetup setup_;
+  const json none_;
+  const diagnosis::FitResult none_fit_;
+  const diagnosis::DiagnosisOptions o_;  // parallel_for empty: a range runs on its worker
+  const bool fits_only_;
+};
+
+StatusOr<std::unique_ptr<const PreparedJob>> PrepareDiagnose(const JobRequest& r, aero::AeroTableCache*) {
+  AEROMU_RETURN_IF_ERROR(CheckDiagnose(r));
+  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisOptions o, DiagnosisOptionsFor(r));
+  AEROMU_ASSIGN_OR_RETURN(diagnosis::DiagnosisSetup setup, SetUp(r, o));
+  AEROMU_ASSIGN_OR_RETURN(diagnosis::FitResult none, diagnosis::FitNone(setup, o));
+  return std::unique_ptr<const PreparedJob>(
+      new DiagnoseJob(std::move(setup), std::move(none), o, r.diagnosis.fits_only));
+}
+
+std::size_t DiagnosePoints(const JobRequest& r) { return CandidateNames(r).size(); }
+
+// Chunks of the candidates; each fits `none` itself and returns its fits.
+std::vector<JobRequest> SplitDiagnose(const JobRequest& r, int max_chunks) {
+  const std::vector<std::string> names = CandidateNames(r);
+  if (max_chunks <= 1 || names.size() < 2 || r.diagnosis.fits_only) return {r};
+  std::vector<JobRequest> out;
+  for (const auto& [begin, end] : ChunkRanges(names.size(), static_cast<std::size_t>(max_chunks))) {
+    out.push_back(r);
+    out.back().diagnosis.candidates.assign(names.begin() + static_cast<std::ptrdiff_t>(begin),
+                                           names.begin() + static_cast<std::ptrdiff_t>(end));
+    out.back().diagnosis.fits_only = true;
+  }
+  return out;
+}
+
+// The fits in candidate order; every chunk must have fitted the same `none`.
+Status MergeDiagnose(json& merged, json& part, std::size_t) {
+  for (const json* d : {&merged, &part})
+    if (!d->contains("none") || !d->contains("fits") || !(*d)["fits"].is_array())
+      return InvalidArgument("diagnose: not a fits document (\"none\", \"fits\")");
+  if (merged["none"] != part["none"])
+    return Status(StatusCode::kFailedPrecondition,
+                  "diagnose: the chunks fitted different `none` hypotheses (other data, model or settings)");
+  return AppendPoints(merged["fits"], part["fits"]);
+}
+
+Status ConcludeDiagnose(const JobRequest& r, json& merged, std::stop_token stop) {
+  if (r.diagnosis.fits_only || !merged.contains("fits")) return Status::Ok();  // a chunk, or concluded on a server
+  AEROMU_RETURN_IF_ERROR(CheckDiagnose(r));
+  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisOptions o, DiagnosisOptionsFor(r));
+  if (stop.stop_requested()) return Cancelled("cancelled before the conclusion");
+  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisSetup setup, SetUp(r, o));
+  if (stop.stop_requested()) return Cancelled("cancelled before the conclusion");
+  return ConcludeFits(setup, o, merged);
+}
+
+}  // namespace
+
+StatusOr<diagnosis::DiagnosisOptions> DiagnosisOptionsFor(const JobRequest& r) {
+  const DiagnosisSpec& s = r.diagnosis;
+  diagnosis::DiagnosisOptions o;
+  o.data.averages = s.averages;
+  o.data.holdout_speeds_m_s = s.holdout_speeds_m_s;
+  o.forward.theory = r.theory;
+  o.forward.hann_window = s.hann_window;
+  AEROMU_ASSIGN_OR_RETURN(o.fit.aero_correction, ParseAeroCorrection(s.aero_correction));
+  o.fit.aero_correction_degree = s.aero_correction_degree;
+  o.fit.aero_correction_flap_loads = !s.aero_correction_motion_only;
+  if (!s.candidates.empty()) {
+    o.candidates.clear();
+    for (const std::string& name : s.candidates) {
+      AEROMU_ASSIGN_OR_RETURN(const diagnosis::Effect e, diagnosis::ParseEffect(name));
+      o.candidates.push_back(e);
+    }
+  }
+  if (s.measured_flutter_speed_m_s)
+    o.measured_flutter = diagnosis::MeasuredFlutter{*s.measured_flutter_speed_m_s, s.measured_flutter_frequency_hz,
+                                                    s.measured_flutter_kind};
+  o.flutter_speeds_m_s = r.speeds_m_s;
+  o.alpha_points = s.alpha_points;
+  return o;
+}
+
+StatusOr<diagnosis::DiagnosisResult> DiagnosisResultOf(const JobRequest& r, const json& doc) {
+  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisOptions o, DiagnosisOptionsFor(r));
+  AEROMU_ASSIGN_OR_RETURN(const Prepared p, PrepareModel(r));
+  std::vector<std::string> sensors;
+  for (const auto& s : p.model.structure.sensors) sensors.push_back(s.name);
+  AEROMU_ASSIGN_OR_RETURN(diagnosis::DataSet data,
+                          diagnosis::BuildDataSet(r.measured, sensors, o.data, r.diagnosis.data_source));
+  return ReadDiagnosisDocument(doc, std::move(data));
+}
+
+json PrintedDiagnosis(json doc) {
+  if (doc.is_object()) doc.erase(kDiagnosisDetailKey);
+  return doc;
+}
+
+namespace kinds {
+extern const JobKindSpec kDiagnose{JobKind::kDiagnose, CheckDiagnose,    PrepareDiagnose, DiagnosePoints,
+                                   SplitDiagnose,      MergeDiagnose,    ConcludeDiagnose,
+                                   /*one_chunk_per_server=*/true};
+}  // namespace kinds
+
+}  // namespace aeromu::jobs
