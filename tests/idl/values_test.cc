@@ -85,6 +85,23 @@ void ExpectSame(const JobRequestValue& va, const JobRequestValue& vb) {
   EXPECT_TRUE(SameBits(a.envelope_min_speed_m_s, b.envelope_min_speed_m_s));
   EXPECT_TRUE(SameBits(a.envelope_max_frequency_hz, b.envelope_max_frequency_hz));
   EXPECT_EQ(a.model_source, b.model_source);
+  const jobs::DiagnosisSpec &p = a.diagnosis, &q = b.diagnosis;
+  EXPECT_EQ(p.averages, q.averages);
+  EXPECT_TRUE(SameBits(p.holdout_speeds_m_s, q.holdout_speeds_m_s));
+  EXPECT_EQ(p.candidates, q.candidates);
+  EXPECT_EQ(p.hann_window, q.hann_window);
+  EXPECT_EQ(p.aero_correction, q.aero_correction);
+  EXPECT_EQ(p.aero_correction_degree, q.aero_correction_degree);
+  EXPECT_EQ(p.aero_correction_motion_only, q.aero_correction_motion_only);
+  ASSERT_EQ(p.measured_flutter_speed_m_s.has_value(), q.measured_flutter_speed_m_s.has_value());
+  if (p.measured_flutter_speed_m_s) {
+    EXPECT_TRUE(SameBits(*p.measured_flutter_speed_m_s, *q.measured_flutter_speed_m_s));
+  }
+  EXPECT_TRUE(SameBits(p.measured_flutter_frequency_hz, q.measured_flutter_frequency_hz));
+  EXPECT_EQ(p.measured_flutter_kind, q.measured_flutter_kind);
+  EXPECT_EQ(p.alpha_points, q.alpha_points);
+  EXPECT_EQ(p.data_source, q.data_source);
+  EXPECT_EQ(p.fits_only, q.fits_only);
 }
 
 void ExpectSame(const JobResultValue& a, const JobResultValue& b) {
@@ -147,6 +164,19 @@ JobRequestValue TypicalRequest() {
   j.envelope_min_speed_m_s = 12.5;
   j.envelope_max_frequency_hz = PayloadNan();  // the wire layer carries any bits; the job layer checks them
   j.model_source = "models/goland wing ünï.toml";
+  j.diagnosis.averages = -3;  // any value: checked by the job
+  j.diagnosis.holdout_speeds_m_s = {14.0, PayloadNan()};
+  j.diagnosis.candidates = {"actuator", "sensor_delay", "not-an-effect"};
+  j.diagnosis.hann_window = false;
+  j.diagnosis.aero_correction = "per-term";
+  j.diagnosis.aero_correction_degree = 2;
+  j.diagnosis.aero_correction_motion_only = true;
+  j.diagnosis.measured_flutter_speed_m_s = -0.0;
+  j.diagnosis.measured_flutter_frequency_hz = kQuietNan;
+  j.diagnosis.measured_flutter_kind = "offset";
+  j.diagnosis.alpha_points = 7;
+  j.diagnosis.data_source = "data/ünï tunnel.csv";
+  j.diagnosis.fits_only = true;
   return v;
 }
 
@@ -164,6 +194,7 @@ TEST(WireValues, JobRequestDefaultRoundTrip) {
   EXPECT_FALSE(back.job.theory.has_value());
   EXPECT_EQ(back.job.uncertainty, jobs::UncertaintySpec{});
   EXPECT_EQ(back.job.validation, jobs::ValidationSpec{});
+  EXPECT_EQ(back.job.diagnosis, jobs::DiagnosisSpec{});
   EXPECT_EQ(back.job.model_source, "model_document");  // the wire's "" (not given)
 }
 

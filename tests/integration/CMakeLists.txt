@@ -14,7 +14,8 @@ endif()
 if(AEROMU_BUILD_TESTS)
   set(_env_script "${CMAKE_CURRENT_BINARY_DIR}/integration_test_environment.cmake")
   file(WRITE "${_env_script}"
-    "foreach(_list server_process_test_TESTS client_integration_test_TESTS service_integration_test_TESTS)\n"
+    "foreach(_list server_process_test_TESTS client_integration_test_TESTS service_integration_test_TESTS\n"
+    "              diagnose_service_test_TESTS)\n"
     "  if(\${_list})\n"
     "    set_tests_properties(\${\${_list}} PROPERTIES ENVIRONMENT \"CYCLONEDDS_URI=${AEROMU_TEST_DDS_URI}\")\n"
     "  endif()\n"
@@ -38,6 +39,14 @@ aeromu_test(NAME service_integration_test SOURCES service_test.cc DEPS aeromu::c
 if(TARGET service_integration_test)
   add_dependencies(service_integration_test aeromu-server aeromu)
   target_compile_definitions(service_integration_test PRIVATE AEROMU_SERVER_BINARY="$<TARGET_FILE:aeromu-server>" AEROMU_CLI="$<TARGET_FILE:aeromu>")
+endif()
+
+# The diagnose job kind on two servers, its bad requests (small case: tests/common/diagnose_case.h).
+aeromu_test(NAME diagnose_service_test SOURCES diagnose_service_test.cc DEPS aeromu::client aeromu::io
+  LABELS integration TIMEOUT 600)
+if(TARGET diagnose_service_test)
+  add_dependencies(diagnose_service_test aeromu-server aeromu)
+  target_compile_definitions(diagnose_service_test PRIVATE AEROMU_SERVER_BINARY="$<TARGET_FILE:aeromu-server>" AEROMU_CLI="$<TARGET_FILE:aeromu>")
 endif()
 
 # A hostile sender of oversize JobRequest samples (an unbounded variant of the

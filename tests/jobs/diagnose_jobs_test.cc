@@ -1,0 +1,201 @@
+// The diagnose job kind against a direct diagnosis::Diagnose call on a small
+// case (tests/common/diagnose_case.h): the job's printed document is the
+// diagnosis's JSON byte for byte, on one thread, on the executor's workers and
+// split into chunks whose documents travel as text and are concluded by the
+// merging side; the result's detail gives back the DiagnosisResult; bad
+// requests are refused naming the field and the value.
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <future>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/io/model_writer.h"
+#include "jobs/chunking.h"
+#include "jobs/diagnose_document.h"
+#include "jobs/diagnose_jobs.h"
+#include "jobs/executor.h"
+#include "jobs/run_job.h"
+#include "tests/common/diagnose_case.h"
+
+namespace aeromu::jobs {
+namespace {
+
+using nlohmann::json;
+
+// The direct call, once for the whole file (the reference).
+const diagnosis::DiagnosisResult& Direct() {
+  static const diagnosis::DiagnosisResult r = [] {
+    auto d = diagnosis::Diagnose(testing::KthModel(), testing::SmallDiagnosisRows(), testing::SmallDiagnosisOptions(),
+                                 "data");
+    EXPECT_TRUE(d.ok()) << d.status();
+    return d.ok() ? *d : diagnosis::DiagnosisResult{};
+  }();
+  return r;
+}
+
+std::string DirectJson() { return DiagnosisJson(Direct()).dump(); }
+
+// The printed document without provenance (Diagnose has none).
+std::string Printed(const json& doc) {
+  json j = PrintedDiagnosis(doc);
+  j.erase("provenance");
+  return j.dump();
+}
+
+TEST(DiagnoseJob, WholeJobIsTheDirectDiagnosisByteForByte) {
+  ASSERT_FALSE(Direct().effects.empty());
+  EXPECT_EQ(Direct().effects[0], "sensor_delay");  // the case exercises the written model
+  const JobRequest req = testing::SmallDiagnosisRequest();
+  StatusOr<json> doc = RunJobDocument(req, nullptr);
+  ASSERT_TRUE(doc.ok()) << doc.status();
+  EXPECT_EQ(Printed(*doc), DirectJson());
+  EXPECT_TRUE((*doc)["provenance"].contains("version"));
+  EXPECT_TRUE(doc->contains(kDiagnosisDetailKey));
+
+  // The detail gives back the result: the same JSON, the written model, the FRFs bit for bit.
+  const std::string text = doc->dump();
+  StatusOr<diagnosis::DiagnosisResult> back = DiagnosisResultOf(req, json::parse(text));
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ(DiagnosisJson(*back).dump(), DirectJson());
+  EXPECT_EQ(io::WriteModel(back->updated_model), io::WriteModel(Direct().updated_model));
+  ASSERT_EQ(back->model_after.size(), Direct().model_after.size());
+  for (std::size_t i = 0; i < back->model_after.size(); ++i) {
+    ASSERT_EQ(back->model_after[i], Direct().model_after[i]) << i;
+    ASSERT_EQ(back->fit_before[i], Direct().fit_before[i]) << i;
+  }
+  ASSERT_EQ(back->candidates.size(), Direct().candidates.size());
+  for (std::size_t i = 0; i < back->candidates.size(); ++i)
+    EXPECT_EQ(back->candidates[i].param_names, Direct().candidates[i].param_names);  // SpecFor order, not sorted
+}
+
+TEST(DiagnoseJob, OnTheExecutorsWorkersIsTheDirectDiagnosis) {
+  ExecutorOptions eo;
+  eo.threads = 2;
+  Executor ex(eo);
+  std::promise<StatusOr<json>> got;
+  JobCallbacks cb;
+  cb.on_done = [&](StatusOr<json> d) { got.set_value(std::move(d)); };
+  JobOptions jo;
+  jo.max_chunks = 3;  // one candidate per range
+  ASSERT_TRUE(ex.Submit(testing::SmallDiagnosisRequest(), cb, jo).ok());
+  auto f = got.get_future();
+  ASSERT_EQ(f.wait_for(std::chrono::minutes(5)), std::future_status::ready);
+  StatusOr<json> doc = f.get();
+  ASSERT_TRUE(doc.ok()) << doc.status();
+  EXPECT_EQ(Printed(*doc), DirectJson());
+  EXPECT_EQ(ex.stats().prepared, 1u);  // set up and `none` fitted once
+  EXPECT_EQ(ex.stats().chunks_run, 3u);
+}
+
+TEST(DiagnoseJob, TwoChunksMergedAndConcludedAreTheWholeJob) {
+  const JobRequest req = testing::SmallDiagnosisRequest();
+  ASSERT_TRUE(IsSplittable(JobKind::kDiagnose));
+  EXPECT_EQ(SweepPoints(req), 3u);
+  const std::vector<JobRequest> parts = SplitJob(req, 2);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0].diagnosis.candidates, (std::vector<std::string>{"actuator", "sensor_delay"}));
+  EXPECT_EQ(parts[1].diagnosis.candidates, (std::vector<std::string>{"structural_damping"}));
+  std::vector<json> docs;
+  for (const JobRequest& p : parts) {
+    EXPECT_TRUE(p.diagnosis.fits_only);
+    StatusOr<json> d = RunJobDocument(p, nullptr);
+    ASSERT_TRUE(d.ok()) << d.status();
+    EXPECT_TRUE(d->contains("fits"));  // not concluded: the client does it
+    docs.push_back(json::parse(d->dump()));  // as text, as a server sends it
+  }
+  StatusOr<json> merged = MergeResultDocuments(JobKind::kDiagnose, docs);
+  ASSERT_TRUE(merged.ok()) << merged.status();
+  EXPECT_EQ((*merged)["fits"].size(), 3u);
+  ASSERT_TRUE(ConcludeMerged(req, &*merged).ok());
+  EXPECT_EQ(Printed(*merged), DirectJson());
+  // Concluding twice (a server that already concluded) leaves the document.
+  const std::string once = merged->dump();
+  ASSERT_TRUE(ConcludeMerged(req, &*merged).ok());
+  EXPECT_EQ(merged->dump(), once);
+
+  // Chunks of another data set fitted another `none`: refused.
+  JobRequest other = parts[1];
+  other.measured.back().re *= 1.5;
+  StatusOr<json> odd = RunJobDocument(other, nullptr);
+  ASSERT_TRUE(odd.ok()) << odd.status();
+  StatusOr<json> bad = MergeResultDocuments(JobKind::kDiagnose, {docs[0], *odd});
+  EXPECT_EQ(bad.status().code(), StatusCode::kFailedPrecondition) << bad.status();
+}
+
+TEST(DiagnoseJob, FitDocumentsAreExactWithNonFiniteNumbers) {
+  diagnosis::FitResult f;
+  f.hypothesis.effects = {diagnosis::Effect::kActuator, diagnosis::Effect::kSensorDelay};
+  f.values = {{0.1, 1.0 / 3.0}, {-0.0}};
+  f.intervals = {{{0.0, std::numeric_limits<double>::infinity()}, {1e-300, 2.5}}, {{-1.0, 1.0}}};
+  f.omega_factors = Eigen::VectorXd::Constant(3, 1.0 + 1e-16);
+  f.aero_correction.c = Eigen::MatrixXcd::Constant(2, 3, {0.1, -0.2});
+  f.aero_correction.c(1, 2) = {std::nan(""), 1e-17};
+  f.aero_correction.k_ref = 0.7;
+  f.chi2_train = 12.5;
+  f.chi2_holdout = std::numeric_limits<double>::quiet_NaN();
+  f.n_train = 10;
+  f.converged = true;
+  f.prediction = {{1.0, 2.0}, {-std::numeric_limits<double>::infinity(), 0.1}};
+  const json j = FitJson(f);
+  StatusOr<diagnosis::FitResult> back = ReadFit(json::parse(j.dump()));
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ(FitJson(*back).dump(), j.dump());
+  EXPECT_TRUE(std::signbit(back->values[1][0]));
+  EXPECT_TRUE(std::isnan(back->chi2_holdout));
+  EXPECT_EQ(back->omega_factors[2], 1.0 + 1e-16);
+
+  json broken = j;
+  broken["prediction"]["im"].push_back(1.0);
+  EXPECT_NE(ReadFit(broken).status().message().find("fit.prediction: re and im differ"), std::string::npos)
+      << ReadFit(broken).status();
+}
+
+TEST(DiagnoseJob, BadRequestsNameTheFieldAndTheValue) {
+  struct Case {
+    std::function<void(JobRequest&)> spoil;
+    std::string expect;
+  };
+  const std::vector<Case> cases = {
+      {[](JobRequest& r) { r.diagnosis.averages = 0; }, "diagnosis.averages = 0: must be 1..1000000"},
+      {[](JobRequest& r) { r.diagnosis.candidates = {"actuator", "gremlins"}; },
+       "diagnosis.candidates[1] = \"gremlins\": not a candidate effect (end_plates, "},
+      {[](JobRequest& r) { r.diagnosis.candidates = {"actuator", "actuator"}; },
+       "diagnosis.candidates[1] = \"actuator\": listed twice"},
+      {[](JobRequest& r) { r.diagnosis.aero_correction = "cubic"; },
+       "diagnosis.aero_correction = \"cubic\": must be none, common, per-mode or per-term"},
+      {[](JobRequest& r) { r.diagnosis.aero_correction_degree = 7; }, "diagnosis.aero_correction_degree = 7: must be 0..3"},
+      {[](JobRequest& r) { r.diagnosis.holdout_speeds_m_s = {9.0, -3.0}; }, "diagnosis.holdout_speeds_m_s[1] = -3"},
+      {[](JobRequest& r) { r.diagnosis.measured_flutter_speed_m_s = std::nan(""); },
+       "diagnosis.measured_flutter_speed_m_s = nan"},
+      {[](JobRequest& r) { r.diagnosis.alpha_points = -1; }, "diagnosis.alpha_points = -1: must be 0..100000"},
+      {[](JobRequest& r) { r.measured.clear(); }, "diagnose: measured: no data points"},
+      {[](JobRequest& r) { r.sensors = {"y1"}; }, "diagnose: sensors: not used"},
+      {[](JobRequest& r) { r.speeds_m_s = {10.0, 0.0}; }, "speeds_m_s (flutter)[1] = 0: must be > 0"},
+  };
+  for (const Case& c : cases) {
+    JobRequest r = testing::SmallDiagnosisRequest();
+    c.spoil(r);
+    const Status s = CheckRequest(r);
+    EXPECT_EQ(s.code(), StatusCode::kInvalidArgument) << c.expect;
+    EXPECT_EQ(s.message().rfind(c.expect, 0), 0u) << s.message();
+    // The executor's intake gives the same message through on_done, never a crash.
+    StatusOr<json> run = RunJobDocument(r, nullptr);
+    EXPECT_EQ(run.status().message(), s.message());
+  }
+  // Data errors come from the data set, naming the row.
+  JobRequest r = testing::SmallDiagnosisRequest();
+  r.measured[4].sensor = "y9";
+  const StatusOr<json> run = RunJobDocument(r, nullptr);
+  EXPECT_EQ(run.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(run.status().message().find("row 5"), std::string::npos) << run.status();
+  EXPECT_NE(run.status().message().find("y9"), std::string::npos) << run.status();
+}
+
+}  // namespace
+}  // namespace aeromu::jobs
