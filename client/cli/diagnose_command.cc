@@ -101,7 +101,15 @@ Status RunDiagnose(const DiagnoseArgs& a, std::ostream& out, std::ostream& err) 
   if (!a.holdout.empty()) {
     AEROMU_ASSIGN_OR_RETURN(d.holdout_speeds_m_s, ParseSpeeds(a.holdout));
   }
-  if (!a.candidates.empty()) d.candidates = SplitList(a.candidates);
+  if (!a.candidates.empty()) {
+    d.candidates = SplitList(a.candidates);
+    for (const std::string& name : d.candidates)
+      if (!diagnosis::ParseEffect(name).ok()) {
+        std::string all;
+        for (diagnosis::Effect e : diagnosis::AllEffects()) all += (all.empty() ? "" : ", ") + std::string(diagnosis::EffectName(e));
+        return InvalidArgument("--candidates \"" + a.candidates + "\": \"" + name + "\" is not an effect (" + all + ")");
+      }
+  }
   if (!a.flutter.empty()) {
     AEROMU_ASSIGN_OR_RETURN(const diagnosis::MeasuredFlutter m, ReadFlutter(a.flutter));
     d.measured_flutter_speed_m_s = m.speed_m_s;

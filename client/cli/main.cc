@@ -423,7 +423,7 @@ int main(int argc, char** argv) {
   diagnose->add_option("--server", diag.where.server, "auto | SERVER-ID: run on the live DDS servers (default: embedded)");
   diagnose->add_option("--dds-config", diag.where.dds_config, "Cyclone DDS XML configuration file (default: CYCLONEDDS_URI)");
   diagnose->add_option("--domain", diag.where.domain, "DDS domain id of the servers")->check(CLI::Range(0, 230));
-  diag.where.timeout_s = 86400.0;  // a diagnosis of a large data set takes long: a day, not 2 minutes
+  diag.where.timeout_s = 3600.0;  // a diagnosis of a large data set takes long: an hour, not 2 minutes
   diagnose->add_option("--timeout", diag.where.timeout_s, "Give up after this many seconds [s]")->check(kTimeout);
   diagnose->add_option("--chunks", diag.where.chunks, "Split the candidate fits into at most N chunks (0 = automatic)")
       ->check(kNonNegative);

@@ -53,6 +53,12 @@ TEST(CliDiagnose, BadDataNamesRowOrField) {
       {head + "6,1,y1,nan,0,0.9\n9,1,y1,1e-3,0,0.9\n", "", "re"},
       {head + "6,1,y1,1e-3,0,0.9\n9,1,y1,1e-3,0,0.9\n", "--holdout 14", "--holdout 14: no data at 14 m/s"},
       {head + "6,1,y1,1e-3,0,0.9\n6,1,y2,1e-3,0,0.9\n9,1,y1,1e-3,0,0.9\n", "", "speed 9 m/s has no data for sensor \"y2\""},
+      {head + "6,1,y1,1e-3,0,0.9\n9,1,y1,1e-3,0,0.9\n", "--candidates actuator,gremlins",
+       "--candidates \"actuator,gremlins\": \"gremlins\" is not an effect (end_plates, "},
+      {head + "6,1,y1,1e-3,0,0.9\n9,1,y1,1e-3,0,0.9\n", "--candidates actuator,actuator",
+       "diagnosis.candidates[1] = \"actuator\": listed twice"},
+      {head + "6,1,y1,1e-3,0,0.9\n9,1,y1,1e-3,0,0.9\n", "--aero-correction cubic",
+       "--aero-correction \"cubic\": must be none, common, per-mode or per-term"},
   };
   int i = 0;
   for (const Case& c : cases) {
