@@ -95,6 +95,39 @@ StatusOr<diagnosis::DiagnosisSetup> SetUp(const JobRequest& r, const diagnosis::
   return diagnosis::SetUpDiagnosis(p.model, r.measured, o, r.diagnosis.data_source);
 }
 
+// Fits from documents (a server's, maybe another build's) are what the
+// conclusion indexes blindly: `none` first, then single candidates of the
+// request in its order, values and intervals per the effect's parameters, a
+// prediction at every data point.
+Status CheckFits(const diagnosis::DiagnosisSetup& setup, const diagnosis::DiagnosisOptions& o,
+                 const std::vector<diagnosis::FitResult>& fits) {
+  const std::size_t n = setup.data->points.size();
+  std::size_t next = 0;  // candidates before it are taken
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    const diagnosis::FitResult& f = fits[i];
+    const std::string which = i == 0 ? std::string("diagnose: none") : "diagnose: fits[" + std::to_string(i - 1) + "]";
+    if (f.prediction.size() != n)
+      return InvalidArgument(which + ": " + std::to_string(f.prediction.size()) + " predictions for " +
+                             std::to_string(n) + " data points");
+    if (i == 0) {
+      if (!f.hypothesis.effects.empty() || !f.values.empty()) return InvalidArgument(which + ": not the `none` fit");
+      continue;
+    }
+    if (f.hypothesis.effects.size() != 1) return InvalidArgument(which + ": not a single-candidate fit");
+    const diagnosis::Effect e = f.hypothesis.effects[0];
+    const auto at = std::find(o.candidates.begin() + static_cast<std::ptrdiff_t>(next), o.candidates.end(), e);
+    if (at == o.candidates.end())
+      return InvalidArgument(which + " = " + diagnosis::EffectName(e) + ": not a later candidate of the request");
+    next = static_cast<std::size_t>(at - o.candidates.begin()) + 1;
+    const std::size_t params = diagnosis::SpecFor(e, setup.model).params.size();
+    if (f.values.size() != 1 || f.values[0].size() != params ||
+        !(f.intervals.empty() || (f.intervals.size() == 1 && f.intervals[0].size() == params)))
+      return InvalidArgument(which + " = " + diagnosis::EffectName(e) + ": not " + std::to_string(params) +
+                             " values (and intervals)");
+  }
+  return Status::Ok();
+}
+
 // The merged fits document of `setup` concluded into the result document
 // (the chunks' provenance, e.g. the version, kept).
 Status ConcludeFits(const diagnosis::DiagnosisSetup& setup, diagnosis::DiagnosisOptions o, json& doc) {
@@ -107,6 +140,7 @@ Status ConcludeFits(const diagnosis::DiagnosisSetup& setup, diagnosis::Diagnosis
     AEROMU_ASSIGN_OR_RETURN(diagnosis::FitResult fit, ReadFit(f));
     fits.push_back(std::move(fit));
   }
+  AEROMU_RETURN_IF_ERROR(CheckFits(setup, o, fits));
   // The pair fit(s) and the four before/after figures on this job's helpers.
   o.parallel_for = TableParallelFor();
   AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisResult r, diagnosis::ConcludeDiagnosis(setup, std::move(fits), o));

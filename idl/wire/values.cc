@@ -395,46 +395,46 @@ StatusOr<jobs::ValidationSpec> GetValidation(const aeromu_ValidationSettings& c)
 
 // Values travel as given (the diagnose kind's check names bad ones); names
 // beyond their bound are refused here, naming the field.
-Status PutDiagnosis(const jobs::DiagnosisSpec& d, aeromu_DiagnosisSettings& c, CSample<aeromu_JobRequest>* out) {
-  c.averages = d.averages;
+Status PutDiagnosis(const jobs::DiagnosisSpec& d, aeromu_JobRequest& c, CSample<aeromu_JobRequest>* out) {
+  c.diagnosis_averages = d.averages;
   AEROMU_RETURN_IF_ERROR(
       CheckCount("JobRequest.diagnosis.holdout_speeds_m_s", d.holdout_speeds_m_s.size(), kMaxSweepPoints));
-  Borrow(c.holdout_speeds_m_s, d.holdout_speeds_m_s);
-  AEROMU_RETURN_IF_ERROR(PutNames("JobRequest.diagnosis.candidates", d.candidates, kMaxCandidates, c.candidates, out));
-  c.hann_window = d.hann_window;
-  AEROMU_RETURN_IF_ERROR(PutString("JobRequest.diagnosis.aero_correction", d.aero_correction, c.aero_correction));
-  c.aero_correction_degree = d.aero_correction_degree;
-  c.aero_correction_motion_only = d.aero_correction_motion_only;
-  c.has_measured_flutter = d.measured_flutter_speed_m_s.has_value();
-  c.measured_flutter_speed_m_s = d.measured_flutter_speed_m_s.value_or(0.0);
-  c.measured_flutter_frequency_hz = d.measured_flutter_frequency_hz;
+  Borrow(c.diagnosis_holdout_speeds_m_s, d.holdout_speeds_m_s);
+  AEROMU_RETURN_IF_ERROR(PutNames("JobRequest.diagnosis.candidates", d.candidates, kMaxCandidates, c.diagnosis_candidates, out));
+  c.diagnosis_hann_window = d.hann_window;
+  AEROMU_RETURN_IF_ERROR(PutString("JobRequest.diagnosis.aero_correction", d.aero_correction, c.diagnosis_aero_correction));
+  c.diagnosis_aero_correction_degree = d.aero_correction_degree;
+  c.diagnosis_aero_correction_motion_only = d.aero_correction_motion_only;
+  c.diagnosis_has_measured_flutter = d.measured_flutter_speed_m_s.has_value();
+  c.diagnosis_measured_flutter_speed_m_s = d.measured_flutter_speed_m_s.value_or(0.0);
+  c.diagnosis_measured_flutter_frequency_hz = d.measured_flutter_frequency_hz;
   AEROMU_RETURN_IF_ERROR(
-      PutString("JobRequest.diagnosis.measured_flutter_kind", d.measured_flutter_kind, c.measured_flutter_kind));
-  c.alpha_points = d.alpha_points;
+      PutString("JobRequest.diagnosis.measured_flutter_kind", d.measured_flutter_kind, c.diagnosis_measured_flutter_kind));
+  c.diagnosis_alpha_points = d.alpha_points;
   // A name for error messages only: cut rather than refused.
   AEROMU_RETURN_IF_ERROR(PutString("JobRequest.diagnosis.data_source", BoundedText(d.data_source, kMaxSourceLength),
-                                   c.data_source));
-  c.fits_only = d.fits_only;
+                                   c.diagnosis_data_source));
+  c.diagnosis_fits_only = d.fits_only;
   return Status::Ok();
 }
 
-StatusOr<jobs::DiagnosisSpec> GetDiagnosis(const aeromu_DiagnosisSettings& c) {
+StatusOr<jobs::DiagnosisSpec> GetDiagnosis(const aeromu_JobRequest& c) {
   jobs::DiagnosisSpec d;
-  d.averages = c.averages;
+  d.averages = c.diagnosis_averages;
   AEROMU_RETURN_IF_ERROR(
-      CheckCount("JobRequest.diagnosis.holdout_speeds_m_s", c.holdout_speeds_m_s._length, kMaxSweepPoints));
-  d.holdout_speeds_m_s = CopySeq(c.holdout_speeds_m_s._buffer, c.holdout_speeds_m_s._length);
-  AEROMU_ASSIGN_OR_RETURN(d.candidates, GetNames("JobRequest.diagnosis.candidates", c.candidates, kMaxCandidates));
-  d.hann_window = c.hann_window;
-  d.aero_correction = GetString(c.aero_correction);
-  d.aero_correction_degree = c.aero_correction_degree;
-  d.aero_correction_motion_only = c.aero_correction_motion_only;
-  if (c.has_measured_flutter) d.measured_flutter_speed_m_s = c.measured_flutter_speed_m_s;
-  d.measured_flutter_frequency_hz = c.measured_flutter_frequency_hz;
-  d.measured_flutter_kind = GetString(c.measured_flutter_kind);
-  d.alpha_points = c.alpha_points;
-  d.data_source = GetString(c.data_source);
-  d.fits_only = c.fits_only;
+      CheckCount("JobRequest.diagnosis.holdout_speeds_m_s", c.diagnosis_holdout_speeds_m_s._length, kMaxSweepPoints));
+  d.holdout_speeds_m_s = CopySeq(c.diagnosis_holdout_speeds_m_s._buffer, c.diagnosis_holdout_speeds_m_s._length);
+  AEROMU_ASSIGN_OR_RETURN(d.candidates, GetNames("JobRequest.diagnosis.candidates", c.diagnosis_candidates, kMaxCandidates));
+  d.hann_window = c.diagnosis_hann_window;
+  d.aero_correction = GetString(c.diagnosis_aero_correction);
+  d.aero_correction_degree = c.diagnosis_aero_correction_degree;
+  d.aero_correction_motion_only = c.diagnosis_aero_correction_motion_only;
+  if (c.diagnosis_has_measured_flutter) d.measured_flutter_speed_m_s = c.diagnosis_measured_flutter_speed_m_s;
+  d.measured_flutter_frequency_hz = c.diagnosis_measured_flutter_frequency_hz;
+  d.measured_flutter_kind = GetString(c.diagnosis_measured_flutter_kind);
+  d.alpha_points = c.diagnosis_alpha_points;
+  d.data_source = GetString(c.diagnosis_data_source);
+  d.fits_only = c.diagnosis_fits_only;
   return d;
 }
 
@@ -481,7 +481,7 @@ Status ToC(const JobRequestValue& v, CSample<aeromu_JobRequest>* out) {
   AEROMU_RETURN_IF_ERROR(
       PutString("JobRequest.model_source", BoundedText(j.model_source, kMaxSourceLength), c.model_source));
   AEROMU_RETURN_IF_ERROR(PutValidation(j.validation, c.validation));
-  AEROMU_RETURN_IF_ERROR(PutDiagnosis(j.diagnosis, c.diagnosis, out));
+  AEROMU_RETURN_IF_ERROR(PutDiagnosis(j.diagnosis, c, out));
   return Status::Ok();
 }
 
@@ -516,7 +516,7 @@ StatusOr<JobRequestValue> FromC(const aeromu_JobRequest& c) {
   j.model_source = GetString(c.model_source);
   if (j.model_source.empty()) j.model_source = kDefaultModelSource;
   AEROMU_ASSIGN_OR_RETURN(j.validation, GetValidation(c.validation));
-  AEROMU_ASSIGN_OR_RETURN(j.diagnosis, GetDiagnosis(c.diagnosis));
+  AEROMU_ASSIGN_OR_RETURN(j.diagnosis, GetDiagnosis(c));
   return v;
 }
 

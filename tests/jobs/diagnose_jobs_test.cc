@@ -119,6 +119,24 @@ TEST(DiagnoseJob, TwoChunksMergedAndConcludedAreTheWholeJob) {
   ASSERT_TRUE(ConcludeMerged(req, &*merged).ok());
   EXPECT_EQ(merged->dump(), once);
 
+  // Fits that are not the request's candidates in order, or of another shape: refused.
+  for (const auto& [spoil, expect] : std::vector<std::pair<std::function<void(json&)>, std::string>>{
+           {[](json& d) { std::swap(d["fits"][0], d["fits"][1]); }, "fits[1] = actuator: not a later candidate"},
+           {[](json& d) { d["fits"][2]["values"] = json::array(); }, "fits[2] = structural_damping: not "},
+           {[](json& d) { d["fits"][0]["effects"] = json::array(); }, "fits[0]: not a single-candidate fit"},
+           {[](json& d) {
+              d["none"]["prediction"]["re"].erase(0);
+              d["none"]["prediction"]["im"].erase(0);
+            },
+            "diagnose: none: 155 predictions for 156 data points"},
+       }) {
+    json d = MergeResultDocuments(JobKind::kDiagnose, docs).value();
+    spoil(d);
+    const Status s = ConcludeMerged(req, &d);
+    EXPECT_EQ(s.code(), StatusCode::kInvalidArgument) << s;
+    EXPECT_NE(s.message().find(expect), std::string::npos) << s;
+  }
+
   // Chunks of another data set fitted another `none`: refused.
   JobRequest other = parts[1];
   other.measured.back().re *= 1.5;
