@@ -110,7 +110,8 @@ struct SubmitOptions {
   /// so faster or less loaded servers take more (embedded: the executor's rule,
   /// 4 per worker or 2048 points per chunk).
   /// N > 0: N chunks sent at once, balanced by queue length and threads.
-  /// 1 = never split. Only frf, murs and muval are split (jobs::IsSplittable).
+  /// 1 = never split. Only frf, murs, muval and diagnose are split (jobs::IsSplittable;
+  /// diagnose: 1 chunk per live server when automatic, jobs::AutoChunksPerServer).
   int max_chunks = 0;
 };
 

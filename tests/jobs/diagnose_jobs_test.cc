@@ -4,7 +4,10 @@
 // split into chunks whose documents travel as text and are concluded by the
 // merging side; the result's detail gives back the DiagnosisResult; bad
 // requests are refused naming the field and the value.
+#include <atomic>
 #include <chrono>
+#include <mutex>
+#include <optional>
 #include <cmath>
 #include <functional>
 #include <future>
@@ -91,6 +94,34 @@ TEST(DiagnoseJob, OnTheExecutorsWorkersIsTheDirectDiagnosis) {
   EXPECT_EQ(Printed(*doc), DirectJson());
   EXPECT_EQ(ex.stats().prepared, 1u);  // set up and `none` fitted once
   EXPECT_EQ(ex.stats().chunks_run, 3u);
+}
+
+TEST(DiagnoseJob, CancelledBetweenCandidatesEndsCancelledAndProgressCountsCandidates) {
+  ExecutorOptions eo;
+  eo.threads = 1;
+  Executor ex(eo);
+  std::promise<StatusOr<json>> got;
+  std::atomic<uint64_t> total{0};
+  std::optional<JobId> id;
+  std::mutex id_mu;
+  JobCallbacks cb;
+  cb.on_progress = [&](const ExecutorProgress& p) {
+    total = p.points_total;
+    std::lock_guard<std::mutex> lk(id_mu);
+    if (p.started && id) ex.Cancel(*id, Cancelled("stop"));  // prepared: before any candidate is fitted
+  };
+  cb.on_done = [&](StatusOr<json> d) { got.set_value(std::move(d)); };
+  {
+    std::lock_guard<std::mutex> lk(id_mu);
+    auto submitted = ex.Submit(testing::SmallDiagnosisRequest(), cb);
+    ASSERT_TRUE(submitted.ok()) << submitted.status();
+    id = *submitted;
+  }
+  auto f = got.get_future();
+  ASSERT_EQ(f.wait_for(std::chrono::minutes(5)), std::future_status::ready);
+  const StatusOr<json> doc = f.get();
+  EXPECT_EQ(doc.status().code(), StatusCode::kCancelled) << doc.status();
+  EXPECT_EQ(total.load(), 3u);  // the points are the candidates
 }
 
 TEST(DiagnoseJob, TwoChunksMergedAndConcludedAreTheWholeJob) {
