@@ -244,7 +244,7 @@ StatusOr<diagnosis::DiagnosisOptions> DiagnosisOptionsFor(const JobRequest& r) {
   diagnosis::DiagnosisOptions o;
   o.data.averages = s.averages;
   o.data.holdout_speeds_m_s = s.holdout_speeds_m_s;
-  o.forward.theory = r.theory;
+  if (r.theory) o.forward.theory = r.theory;  // else the diagnosis's own default (the lattice)
   o.forward.hann_window = s.hann_window;
   AEROMU_ASSIGN_OR_RETURN(o.fit.aero_correction, ParseAeroCorrection(s.aero_correction));
   o.fit.aero_correction_degree = s.aero_correction_degree;

@@ -403,7 +403,7 @@ int main(int argc, char** argv) {
   diagnose->add_option("--averages", diag.averages, "Welch averages behind the coherence")->check(CLI::Range(1, 1000000));
   diagnose->add_option("--holdout", diag.holdout, "Airspeeds kept out of every fit, comma list [m/s]");
   diagnose->add_option("--flutter", diag.flutter, "Measured flutter point(s): {\"flutter\":[{\"speed_m_s\",\"frequency_hz\",\"kind\"}]}");
-  diagnose->add_option("--theory", diag.theory, "Aerodynamic theory: strip | lifting-line | dlm");
+  diagnose->add_option("--theory", diag.theory, "Aerodynamic theory of the fits and of the written model: strip | lifting-line | dlm (default dlm, whatever the model says)");
   diagnose->add_flag("--json", diag.json, "Print the result as JSON");
   diagnose->add_option("--write-model", diag.write_model, "Write the model with the selected effect(s) as TOML");
   diagnose->add_option("--report", diag.report, "Write a Markdown report with figures into this directory");
