@@ -151,7 +151,7 @@ Eigen::VectorXd ModeSlopesAt(const structure::ModalModel& modal, double y) {
   Eigen::VectorXd out = Eigen::VectorXd::Zero(M);
   const int local[4] = {0, 1, 3, 4};  // w1, w1', w2, w2' in the element DOF order
   for (int i = 0; i < 4; ++i) {
-    const int dof = structure::FreeDofIndex(ep.element, local[i]);
+    const int dof = modal.Dofs().Index(ep.element, local[i]);
     if (dof >= 0) out += dN(i) * modal.Phi.row(dof).transpose();
   }
   return out;
@@ -162,7 +162,10 @@ StatusOr<BoxModes> ComputeBoxModes(const structure::WingStructure& wing,
   const int N = static_cast<int>(wl.lattice.boxes.size());
   const int M = modal.num_modes();
   const int nodes = static_cast<int>(modal.node_y.size());
-  if (M < 1 || nodes < 2 || modal.Phi.rows() != 3 * (nodes - 1) || modal.Phi.cols() != M)
+  // Phi's rows are the free DOFs: 3 per node past the root, plus the root's slope and
+  // twist where root springs free them (structure::DofMap).
+  if (M < 1 || nodes < 2 || modal.Phi.rows() != modal.Dofs().size() || modal.Dofs().elements != nodes - 1 ||
+      modal.Phi.cols() != M)
     return InvalidArgument("doublet lattice: the modal model has no modes or Phi does not fit node_y");
   BoxModes bm;
   bm.H = Eigen::MatrixXd::Zero(N, M + 1);

@@ -164,6 +164,29 @@ TEST(DlmWing, FlapEffectivenessScalesTheFlapColumn) {
   }
 }
 
+// Root springs free the root's slope and twist (two more FE DOFs): the lattice takes
+// those modes, and springs stiff enough to be a clamp give the clamped wing's forces.
+TEST(DlmWing, RootSpringsTendToTheClampedWing) {
+  structure::WingStructure w = Rectangle(1.6, 0.35);
+  w.flap = structure::Flap{0.4, 1.2, 0.8, 0.0, std::nullopt, std::nullopt};
+  DlmOptions o;
+  o.panels_chordwise = 6;
+  o.panels_spanwise = 10;
+  const ModalForces clamped = *(*DlmWing::Create(w, Modes(w), o)).Compute(0.4, 0.175);
+  w.root_bending_stiffness = w.root_torsion_stiffness = 1e12;
+  auto stiff = DlmWing::Create(w, Modes(w), o);
+  ASSERT_TRUE(stiff.ok()) << stiff.status();
+  const ModalForces f = *stiff->Compute(0.4, 0.175);
+  // Mode signs are arbitrary: compare |A| and |a| entry by entry.
+  EXPECT_LT((f.A.cwiseAbs() - clamped.A.cwiseAbs()).cwiseAbs().maxCoeff(), 1e-6 * clamped.A.cwiseAbs().maxCoeff());
+  EXPECT_LT((f.a.cwiseAbs() - clamped.a.cwiseAbs()).cwiseAbs().maxCoeff(), 1e-6 * clamped.a.cwiseAbs().maxCoeff());
+  w.root_bending_stiffness = w.root_torsion_stiffness = 50.0;  // a soft clamp: other modes, still a lattice
+  auto soft = DlmWing::Create(w, Modes(w), o);
+  ASSERT_TRUE(soft.ok()) << soft.status();
+  EXPECT_GT((soft->Compute(0.4, 0.175)->A.cwiseAbs() - clamped.A.cwiseAbs()).cwiseAbs().maxCoeff(),
+            1e-3 * clamped.A.cwiseAbs().maxCoeff());
+}
+
 // Through AeroTable::Build: the table reproduces the direct computation at its grid
 // points, and a parallel build equals the serial one.
 TEST(DlmWing, TableMatchesDirectComputation) {
