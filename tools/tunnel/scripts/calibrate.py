@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Calibrates the diagnosis's ranking (DiagnosisOptions) on a DEVELOPMENT suite's diagnose
 JSONs (diagnose_suite.py), never on the sealed seed 2026 (docs/diagnosis.md, "Calibration"):
-per-effect thresholds delta_e = the Q-quantile (default 0.75) of ln(chi2_none / chi2_e) over
+per-effect thresholds delta_e = the Q-quantile (default 0.6) of ln(chi2_none / chi2_e) over
 the cases without e, then delta_0, kappa and the `unexplained` rule by coordinate search
 (objective top-1 + top-3/2 - Brier/2), and a half-split check.
 
@@ -44,7 +44,7 @@ def evaluate(P, subset=None):
 def objective(P, subset=None):
     t1, t3, br, n = evaluate(P, subset)
     return t1 + 0.5 * t3 - 0.5 * br
-q = float(os.environ.get('Q', '0.75'))
+q = float(os.environ.get('Q', '0.6'))
 def extras(subset=None):
     red = {}
     for cid, lab, hyps in recs:
