@@ -118,7 +118,8 @@ StatusOr<AeroTable> AeroTable::Build(const structure::WingStructure& wing,
                                      const structure::ModalModel& modal,
                                      const AeroSettings& settings,
                                      double k_max_at_least,
-                                     const ParallelFor& parallel_for) {
+                                     const ParallelFor& parallel_for,
+                                     LiftingLineOperatorCache* operators) {
   AEROMU_RETURN_IF_ERROR(settings.Validate());
   if (!std::isfinite(k_max_at_least)) return InvalidArgument("aero table: k_max_at_least is not finite");
   const int M = modal.num_modes();
@@ -182,7 +183,7 @@ StatusOr<AeroTable> AeroTable::Build(const structure::WingStructure& wing,
     const int N = impl->N;
     for (int i = 0; i < n; ++i) {
       AEROMU_ASSIGN_OR_RETURN(CirculationDecomposition d,
-                              ComputeLiftingLine(wing, modal, impl->b_ref, impl->k_grid[i], opt));
+                              ComputeLiftingLine(wing, modal, impl->b_ref, impl->k_grid[i], opt, operators));
       if (d.gamma.rows() != M + 1 || d.gamma.cols() != N || d.A0.rows() != M || d.A0.cols() != M ||
           d.a0.size() != M || d.V.rows() != M || d.V.cols() != N)
         return Internal("aero table: lifting line returned a decomposition of the wrong size");

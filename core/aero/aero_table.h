@@ -17,6 +17,8 @@
 
 namespace aeromu::aero {
 
+class LiftingLineOperatorCache;  // lifting_line_operator_cache.h
+
 /// Runs body(0) .. body(n-1), in any order and possibly concurrently (core starts no
 /// threads: the server passes its workers; empty = serial).
 using ParallelFor = std::function<void(int n, const std::function<void(int)>& body)>;
@@ -26,12 +28,15 @@ class AeroTable {
   /// Tabulates A(ik), a(ik) (and, for the lifting line, the decomposition of
   /// Eqs. (6)-(7)) on a k-grid over [0, k_max]; k_max = max(settings.k_max, k_max_at_least).
   /// The doublet lattice's grid points (one influence matrix and LU each) go through
-  /// `parallel_for` when given.
+  /// `parallel_for` when given. The lifting line takes the mode-independent part of
+  /// every grid point from `operators` when given (lifting_line_operator_cache.h;
+  /// the same table bit for bit, much faster when only the modes changed).
   static StatusOr<AeroTable> Build(const structure::WingStructure& wing,
                                    const structure::ModalModel& modal,
                                    const AeroSettings& settings,
                                    double k_max_at_least = 0.0,
-                                   const ParallelFor& parallel_for = {});
+                                   const ParallelFor& parallel_for = {},
+                                   LiftingLineOperatorCache* operators = nullptr);
 
   /// Interpolated A, a at 0 <= k <= k_max; kOutOfRange outside the table.
   StatusOr<GeneralizedForces> Evaluate(double k) const;

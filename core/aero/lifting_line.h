@@ -30,12 +30,17 @@ struct LiftingLineOptions {
   int CirculationTerms() const { return terms + (end_plate_height > 0.0 ? 1 : 0); }
 };
 
+class LiftingLineOperatorCache;  // lifting_line_operator_cache.h
+
 /// gamma_mn(k), A0(k), a0(k) and V(k) (hence A_mn, a_n) at reference reduced
-/// frequency k = omega b_ref / u >= 0, per dynamic pressure.
+/// frequency k = omega b_ref / u >= 0, per dynamic pressure. The mode-independent
+/// part (lifting_line_operator.h) is taken from `operators` when given (made and
+/// added on a miss); the result is the same bit for bit.
 StatusOr<CirculationDecomposition> ComputeLiftingLine(const structure::WingStructure& wing,
                                                       const structure::ModalModel& modal,
                                                       double b_ref,
                                                       double k,
-                                                      const LiftingLineOptions& options);
+                                                      const LiftingLineOptions& options,
+                                                      LiftingLineOperatorCache* operators = nullptr);
 
 }  // namespace aeromu::aero

@@ -23,26 +23,42 @@ StatusOr<SpanwiseSolver> SpanwiseSolver::Create(const Planform& planform, double
   if (!(planform.semispan > 0.0) || !std::isfinite(planform.semispan))
     return InvalidArgument("planform.semispan must be > 0");
   if (!planform.section) return InvalidArgument("planform.section is empty");
+  if (options.terms < 1) return InvalidArgument("terms must be >= 1");
+  const int N = options.terms + (planform.end_plate_height > 0.0 ? 1 : 0);  // unknowns and stations
+  std::vector<SectionGeometry> sections;
+  for (double t : CollocationTheta(N, options.collocation))
+    sections.push_back(planform.section(planform.semispan * std::cos(t)));
+  return Create(planform.semispan, planform.end_plate_height, sections, b_ref, k, options);
+}
+
+StatusOr<SpanwiseSolver> SpanwiseSolver::Create(double semispan, double end_plate_height,
+                                                const std::vector<SectionGeometry>& station_sections,
+                                                double b_ref, double k, const SpanwiseOptions& options,
+                                                const Eigen::MatrixXcd* sine_downwash) {
+  if (!(semispan > 0.0) || !std::isfinite(semispan)) return InvalidArgument("planform.semispan must be > 0");
   if (!(b_ref > 0.0) || !std::isfinite(b_ref)) return InvalidArgument("b_ref must be > 0");
   if (!(k >= 0.0) || !std::isfinite(k)) return InvalidArgument("k must be >= 0 and finite");
   if (options.terms < 1) return InvalidArgument("terms must be >= 1");
   if (options.quadrature_points < 2) return InvalidArgument("quadrature_points must be >= 2");
 
-  if (!(std::isfinite(planform.end_plate_height) && planform.end_plate_height >= 0.0))
+  if (!(std::isfinite(end_plate_height) && end_plate_height >= 0.0))
     return InvalidArgument("planform.end_plate_height must be >= 0");
   SpanwiseSolver s;
-  const bool plate = planform.end_plate_height > 0.0;
+  const bool plate = end_plate_height > 0.0;
   s.sines_ = options.terms;
   const int N = options.terms + (plate ? 1 : 0);  // unknowns and stations
-  const double L = planform.semispan;
+  if (static_cast<int>(station_sections.size()) != N)
+    return InvalidArgument("lifting line: one section per collocation station is needed");
+  if (sine_downwash && (sine_downwash->rows() != N || sine_downwash->cols() != s.sines_))
+    return InvalidArgument("lifting line: the sines' downwash must be stations x terms");
+  const double L = semispan;
   s.nu_ = k / b_ref;
   s.theta_ = CollocationTheta(N, options.collocation);
   s.y_.resize(N);
-  s.sections_.resize(N);
+  s.sections_ = station_sections;
   s.G_.resize(N);
   for (int j = 0; j < N; ++j) {
     s.y_[j] = L * std::cos(s.theta_[j]);
-    s.sections_[j] = planform.section(s.y_[j]);
     const double b = s.sections_[j].b;
     if (!(b > 0.0) || !std::isfinite(b)) {
       std::ostringstream os;
@@ -53,9 +69,10 @@ StatusOr<SpanwiseSolver> SpanwiseSolver::Create(const Planform& planform, double
   }
   s.D_ = Eigen::MatrixXcd::Zero(N, N);
   s.D_.leftCols(s.sines_) =
-      InducedDownwashMatrix(L, s.nu_, options.kernel, s.sines_, options.quadrature_points, s.theta_);
+      sine_downwash ? *sine_downwash
+                    : InducedDownwashMatrix(L, s.nu_, options.kernel, s.sines_, options.quadrature_points, s.theta_);
   if (plate) {
-    AEROMU_ASSIGN_OR_RETURN(EndPlateWake wake, EndPlateWake::Create(L, planform.end_plate_height, s.nu_,
+    AEROMU_ASSIGN_OR_RETURN(EndPlateWake wake, EndPlateWake::Create(L, end_plate_height, s.nu_,
                                                                      options.kernel, s.sines_));
     s.D_ += wake.Downwash(s.y_);
     s.plate_ = std::move(wake);

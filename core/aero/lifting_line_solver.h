@@ -55,6 +55,13 @@ class SpanwiseSolver {
  public:
   static StatusOr<SpanwiseSolver> Create(const Planform& planform, double b_ref, double k,
                                          const SpanwiseOptions& options);
+  /// The same from the sections at the stations CollocationTheta(terms(), options.collocation)
+  /// (y_j = L cos theta_j) and, when given, the sines' downwash there (InducedDownwashMatrix of
+  /// these stations, terms() x N, as downwash() has it before the plate's part is added).
+  static StatusOr<SpanwiseSolver> Create(double semispan, double end_plate_height,
+                                         const std::vector<SectionGeometry>& station_sections, double b_ref,
+                                         double k, const SpanwiseOptions& options,
+                                         const Eigen::MatrixXcd* sine_downwash = nullptr);
 
   const std::vector<double>& theta() const { return theta_; }
   const std::vector<double>& y() const { return y_; }

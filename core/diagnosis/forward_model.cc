@@ -6,6 +6,7 @@
 
 #include "core/aeroelastic/frequency_response.h"
 #include "core/aero/aero_table.h"
+#include "core/aero/lifting_line_operator_cache.h"
 #include "core/aeroelastic/tunnel_blockage.h"
 
 namespace aeromu::diagnosis {
@@ -116,7 +117,11 @@ StatusOr<aeroelastic::AeroelasticSystem> ForwardModel::FitBuild(const aeroelasti
   if (options_.theory) st.theory = *options_.theory;
   st.k_points = std::max(4, options_.fit_k_points);
   st.k_max = fit_k_max_;
-  AEROMU_ASSIGN_OR_RETURN(aero::AeroTable t, aero::AeroTable::Build(model.structure, modal, st, fit_k_max_));
+  // The fits change the modes (or the end plate) but not the planform: the lifting line's
+  // mode-independent part is shared across rebuilds (and threads; bounded, thread-safe).
+  static aero::LiftingLineOperatorCache operators;
+  AEROMU_ASSIGN_OR_RETURN(aero::AeroTable t,
+                          aero::AeroTable::Build(model.structure, modal, st, fit_k_max_, {}, &operators));
   auto table = std::make_shared<const aero::AeroTable>(std::move(t));
   // As BuildWingSystem assembles it (wing_system.cc).
   aeroelastic::AeroelasticSystem s;
