@@ -93,6 +93,17 @@ StatusOr<EndPlateWake> EndPlateWake::Create(double semispan, double height, doub
 
   std::vector<double> qt, qw;
   SpanRule(0.5 * (p.z_[0] + p.z_[1]) / L, &qt, &qw);
+  // The wing's trailing vortices: position eta_q and strength per unit gamma_n, the same
+  // for every panel (computed once rather than per panel).
+  std::vector<double> eta(qt.size());
+  Eigen::MatrixXd kappa(static_cast<Eigen::Index>(qt.size()), terms);
+  for (std::size_t q = 0; q < qt.size(); ++q) {
+    eta[q] = L * std::cos(qt[q]);
+    for (int n = 0; n < terms; ++n) {
+      const double m = 2.0 * n + 1.0;
+      kappa(static_cast<Eigen::Index>(q), n) = qw[q] * m * std::cos(m * qt[q]);
+    }
+  }
   Eigen::MatrixXcd A(P, P), rhs(P, U);
   std::vector<cd> at_edge(P + 1);  // sidewash of a unit vortex pair at +-z_k (the junction: one vortex)
   for (int i = 0; i < P; ++i) {
@@ -106,11 +117,8 @@ StatusOr<EndPlateWake> EndPlateWake::Create(double semispan, double height, doub
     for (int n = 0; n < terms; ++n) rhs(i, n) = 0.0;
     for (std::size_t q = 0; q < qt.size(); ++q) {
       cd t = 0.0;
-      Induced(kernel, nu, L * std::cos(qt[q]), 0.0, L, zc, nullptr, &t);
-      for (int n = 0; n < terms; ++n) {
-        const double m = 2.0 * n + 1.0;
-        rhs(i, n) -= (qw[q] * m * std::cos(m * qt[q])) * t;
-      }
+      Induced(kernel, nu, eta[q], 0.0, L, zc, nullptr, &t);
+      for (int n = 0; n < terms; ++n) rhs(i, n) -= kappa(static_cast<Eigen::Index>(q), n) * t;
     }
     // Constant: the tip circulation arrives at the junction.
     rhs(i, terms) = -at_edge[0];

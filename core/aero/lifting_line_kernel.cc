@@ -20,19 +20,40 @@ Rule MakeRule(int n) {
 
 // R(p) = int_0^1 e^{-pu} u^2 / (1 + sqrt(1 - u^2)) du for 0 < p < 40:
 // [0, 1/2] directly, [1/2, 1] with u = 1 - s^2 to remove the square-root end point.
-double StruveRemainder(double p) {
-  static const Rule kRule = MakeRule(24);  // immutable after initialisation
-  double sum = 0.0;
-  for (std::size_t i = 0; i < kRule.x.size(); ++i) {
-    const double u = 0.25 * (1.0 + kRule.x[i]);  // [0, 1/2]
-    sum += 0.25 * kRule.w[i] * std::exp(-p * u) * u * u / (1.0 + std::sqrt(1.0 - u * u));
+// Nodes, the weights' p-independent leading factors and the denominators are
+// tabulated once; each term is then ((c e^{-pu}) u) u / d, the operations (and so the
+// bits) of the direct sum c_w e^{-pu} u u / (1 + sqrt(1 - u^2)).
+struct StruveNodes {
+  std::vector<double> c, u, d;
+};
+
+StruveNodes MakeStruveNodes() {
+  const Rule r = MakeRule(24);
+  StruveNodes t;
+  for (std::size_t i = 0; i < r.x.size(); ++i) {
+    const double u = 0.25 * (1.0 + r.x[i]);  // [0, 1/2]
+    t.c.push_back(0.25 * r.w[i]);
+    t.u.push_back(u);
+    t.d.push_back(1.0 + std::sqrt(1.0 - u * u));
   }
   const double s_max = std::sqrt(0.5);
-  for (std::size_t i = 0; i < kRule.x.size(); ++i) {
-    const double s = 0.5 * s_max * (1.0 + kRule.x[i]);  // u = 1 - s^2 in [1/2, 1]
+  for (std::size_t i = 0; i < r.x.size(); ++i) {
+    const double s = 0.5 * s_max * (1.0 + r.x[i]);  // u = 1 - s^2 in [1/2, 1]
     const double u = 1.0 - s * s;
     const double root = s * std::sqrt(2.0 - s * s);  // sqrt(1 - u^2)
-    sum += 0.5 * s_max * kRule.w[i] * 2.0 * s * std::exp(-p * u) * u * u / (1.0 + root);
+    t.c.push_back(0.5 * s_max * r.w[i] * 2.0 * s);  // du = 2 s ds
+    t.u.push_back(u);
+    t.d.push_back(1.0 + root);
+  }
+  return t;
+}
+
+double StruveRemainder(double p) {
+  static const StruveNodes kNodes = MakeStruveNodes();  // immutable after initialisation
+  double sum = 0.0;
+  for (std::size_t i = 0; i < kNodes.u.size(); ++i) {
+    const double u = kNodes.u[i];
+    sum += kNodes.c[i] * std::exp(-p * u) * u * u / kNodes.d[i];
   }
   return sum;
 }
