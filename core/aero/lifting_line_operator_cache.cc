@@ -9,36 +9,47 @@ LiftingLineOperatorCache::LiftingLineOperatorCache(std::size_t max_bytes) : max_
 StatusOr<std::shared_ptr<const LiftingLineOperator>> LiftingLineOperatorCache::GetOrCreate(
     const LiftingLineSampling& sampling) {
   std::string key = sampling.WingKey();
+  const double height = sampling.options.end_plate_height;
   Ptr same_wing;  // cached for another end plate height: its plate-independent part is reused
   {
     std::lock_guard<std::mutex> lock(mu_);
     auto it = map_.find(key);
     if (it != map_.end()) {
       lru_.splice(lru_.begin(), lru_, it->second.lru_pos);
-      if (it->second.op->sampling().options.end_plate_height == sampling.options.end_plate_height) {
-        ++stats_.hits;
-        return it->second.op;
-      }
-      same_wing = it->second.op;
+      for (const Ptr& op : it->second.ops)
+        if (op->sampling().options.end_plate_height == height) {
+          ++stats_.hits;
+          return op;
+        }
+      same_wing = it->second.ops.front();
     }
     ++stats_.misses;
   }
   // Build outside the lock; failures are not cached.
   AEROMU_ASSIGN_OR_RETURN(LiftingLineOperator built, LiftingLineOperator::Create(sampling, same_wing.get()));
   Ptr op = std::make_shared<const LiftingLineOperator>(std::move(built));
-  const std::size_t bytes = op->MemoryBytes() + 2 * key.size();
+  const std::size_t bytes = op->MemoryBytes();
   std::lock_guard<std::mutex> lock(mu_);
   auto it = map_.find(key);
-  if (it != map_.end()) {  // the newest plate height replaces the entry (a fit moves it)
-    stats_.bytes -= it->second.bytes;
-    it->second.op = op;
-    it->second.bytes = bytes;
-    stats_.bytes += bytes;
-  } else {
+  if (it == map_.end()) {
     lru_.push_front(key);
-    map_.emplace(std::move(key), Entry{op, bytes, lru_.begin()});
-    stats_.bytes += bytes;
+    it = map_.emplace(std::move(key), Entry{{}, 2 * lru_.front().size(), lru_.begin()}).first;
+    stats_.bytes += it->second.bytes;
     ++stats_.entries;
+  }
+  Entry& entry = it->second;
+  for (const Ptr& cached : entry.ops)
+    if (cached->sampling().options.end_plate_height == height) return cached;  // built meanwhile
+  // Newest first; a fit of the plate height revisits its last few heights (trial step,
+  // then the Jacobian at the accepted point).
+  entry.ops.insert(entry.ops.begin(), op);
+  entry.bytes += bytes;
+  stats_.bytes += bytes;
+  if (entry.ops.size() > kHeightsPerWing) {
+    const std::size_t old = entry.ops.back()->MemoryBytes();
+    entry.ops.pop_back();
+    entry.bytes -= old;
+    stats_.bytes -= old;
   }
   EvictLocked();
   return op;

@@ -6,8 +6,8 @@
 // aerodynamic table; a fit of the end plate's height only the plate's wake and the
 // collocation LU. The key is compared in full, not only its hash, and the height
 // exactly, so a hit is always the operator a fresh build would make. One entry per
-// WingKey (the last height asked for); least recently used entries are evicted
-// beyond max_bytes.
+// WingKey (with the last few heights asked for); least recently used entries are
+// evicted beyond max_bytes.
 #pragma once
 
 #include <cstddef>
@@ -16,6 +16,7 @@
 #include <mutex>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "core/aero/lifting_line_operator.h"
 #include "core/common/status.h"
@@ -42,9 +43,10 @@ class LiftingLineOperatorCache {
 
  private:
   using Ptr = std::shared_ptr<const LiftingLineOperator>;
+  static constexpr std::size_t kHeightsPerWing = 4;
   struct Entry {
-    Ptr op;
-    std::size_t bytes = 0;  // the operator and its key (held twice)
+    std::vector<Ptr> ops;   // one per end plate height, newest first, at most kHeightsPerWing
+    std::size_t bytes = 0;  // the operators (each with the shared wing part) and the key (held twice)
     std::list<std::string>::iterator lru_pos;
   };
   void EvictLocked();

@@ -237,6 +237,13 @@ TEST(LiftingLineOperatorCache, TableBuildReusesOperators) {
   EXPECT_EQ(cache.stats().misses, 40u);
   EXPECT_EQ(cache.stats().entries, 30u);
   ExpectSameTable(*t4, *AeroTable::Build(changed, m1, plate));
+  // Back to the first height (as a fit's Jacobian revisits its point): still cached.
+  plate.end_plate_height_m = 0.1;
+  auto t5 = AeroTable::Build(changed, m1, plate, 0.0, {}, &cache);
+  ASSERT_TRUE(t5.ok());
+  EXPECT_EQ(cache.stats().hits, 20u);
+  EXPECT_EQ(cache.stats().misses, 40u);
+  ExpectSameTable(*t5, *AeroTable::Build(changed, m1, plate));
 }
 
 TEST(LiftingLineOperatorCache, EvictsBeyondItsBound) {
