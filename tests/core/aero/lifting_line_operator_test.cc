@@ -179,6 +179,7 @@ void ExpectSameTable(const AeroTable& got, const AeroTable& want) {
 AeroSettings LiftingLineSettings() {
   AeroSettings s;
   s.theory = Theory::kLiftingLine;
+  s.reference_semichord = kB;  // fixed, so that a planform change is not also a b_ref change
   s.k_points = 10;
   s.k_max = 1.5;
   return s;
@@ -214,7 +215,7 @@ TEST(LiftingLineOperatorCache, TableBuildReusesOperators) {
     EXPECT_LE((d->gamma - want->gamma).cwiseAbs().maxCoeff(), 1e-12 * want->gamma.cwiseAbs().maxCoeff()) << k;
   }
 
-  structure::WingStructure tapered = Kth();
+  structure::WingStructure tapered = Kth();  // same b_ref, mesh and modes' kind: only the chord differs
   tapered.stations.back().chord = 0.25;
   const structure::ModalModel m2 = Modes(tapered);
   auto t2 = AeroTable::Build(tapered, m2, st, 0.0, {}, &cache);
