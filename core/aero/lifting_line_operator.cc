@@ -48,6 +48,7 @@ StatusOr<LiftingLineSampling> LiftingLineSampling::Of(const structure::WingStruc
   s.b_ref = b_ref;
   s.k = k;
   s.options = options;
+  s.node_y = node_y;
   // The stations of SpanwiseSolver::Create (y_j = L cos theta_j).
   s.station_theta = lifting_line::CollocationTheta(options.CirculationTerms(), lifting_line::Collocation::kMidpoint);
   for (double t : s.station_theta) s.station_section.push_back(SectionGeometryAt(wing, L * std::cos(t)));
@@ -91,6 +92,7 @@ std::string KeyOf(const LiftingLineSampling& s, double end_plate_height) {
   Append(&key, s.options.induced_apparent_mass);
   Append(&key, s.options.quadrature_points);
   Append(&key, end_plate_height);
+  Append(&key, std::vector<double>(s.node_y.data(), s.node_y.data() + s.node_y.size()));
   Append(&key, s.station_theta);
   Append(&key, s.station_section);
   Append(&key, s.load_theta);
@@ -194,10 +196,14 @@ StatusOr<LiftingLineOperator> LiftingLineOperator::Create(const LiftingLineSampl
   return op;
 }
 
-CirculationDecomposition LiftingLineOperator::Apply(const structure::ModalModel& modal, double flap_effectiveness,
-                                                    double flap_effectiveness_lag) const {
+StatusOr<CirculationDecomposition> LiftingLineOperator::Apply(const structure::ModalModel& modal,
+                                                              double flap_effectiveness,
+                                                              double flap_effectiveness_lag) const {
   const double L = sampling_.semispan, b_ref = sampling_.b_ref, k = sampling_.k;
   const int M = modal.num_modes();
+  if (M < 1 || modal.Phi.cols() != M) return InvalidValue("modal.omega.size()", M, "must be >= 1, one per column of Phi");
+  if (modal.node_y.size() != sampling_.node_y.size() || modal.node_y != sampling_.node_y)
+    return InvalidArgument("lifting-line operator: the modes' mesh (node_y) is not the one it was made for");
   const int N = solver_.terms();
 
   // Right-hand sides: 3/4-chord upwash Q/u of every mode and of the flap (delta column;

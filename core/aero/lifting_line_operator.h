@@ -1,5 +1,5 @@
 // The mode-independent part of the lifting line at one reduced frequency k
-// (docs/lifting-line.md §5). In Eqs. (5)-(7) the modes enter only through the
+// (docs/lifting-line.md §4). In Eqs. (5)-(7) the modes enter only through the
 // upwash right-hand sides Q_m/u at the collocation stations and through the
 // projections [w_i theta_i] of the section loads; the collocation matrix
 // phi_n + G D_n (with its trailing-wake kernel J and its LU), the upwash rows
@@ -13,7 +13,6 @@
 
 #include <cstddef>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +36,7 @@ struct LiftingLineSampling {
   double b_ref = 0.0;     ///< [m]
   double k = 0.0;         ///< reference reduced frequency
   LiftingLineOptions options;
+  Eigen::VectorXd node_y;  ///< FE nodes [m] (their elements, split at the flap ends, carry the load quadrature)
   std::vector<double> station_theta;  ///< collocation theta_j (midpoint rule)
   std::vector<SectionGeometry> station_section;
   std::vector<double> load_theta;   ///< quadrature theta_q
@@ -61,11 +61,11 @@ class LiftingLineOperator {
   static StatusOr<LiftingLineOperator> Create(const LiftingLineSampling& sampling,
                                               const LiftingLineOperator* same_wing = nullptr);
 
-  /// gamma, A0, a0, V for the modes `modal` (on the node_y the sampling was made for)
-  /// with flap effectiveness eta and its convective lag [flap chords] (theodorsen.h:
-  /// FlapEffectiveness; eta = 1: Theodorsen's flap).
-  CirculationDecomposition Apply(const structure::ModalModel& modal, double flap_effectiveness = 1.0,
-                                 double flap_effectiveness_lag = 0.0) const;
+  /// gamma, A0, a0, V for the modes `modal` with flap effectiveness eta and its
+  /// convective lag [flap chords] (theodorsen.h: FlapEffectiveness; eta = 1:
+  /// Theodorsen's flap). InvalidArgument unless modal.node_y is the sampling's mesh.
+  StatusOr<CirculationDecomposition> Apply(const structure::ModalModel& modal, double flap_effectiveness = 1.0,
+                                           double flap_effectiveness_lag = 0.0) const;
 
   const LiftingLineSampling& sampling() const { return sampling_; }
   std::size_t MemoryBytes() const;  ///< Approximate heap use, for the cache bound.

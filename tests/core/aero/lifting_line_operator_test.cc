@@ -116,8 +116,8 @@ TEST(LiftingLineOperator, ReusedForChangedModes) {
       ASSERT_TRUE(op.ok()) << op.status();
       auto want = testing::ReferenceLiftingLine(changed, m1, kB, k, Options(c));
       ASSERT_TRUE(want.ok());
-      ExpectIdentical(op->Apply(m1), *want);
-      ExpectIdentical(op->Apply(m0), *testing::ReferenceLiftingLine(nominal, m0, kB, k, Options(c)));
+      ExpectIdentical(*op->Apply(m1), *want);
+      ExpectIdentical(*op->Apply(m0), *testing::ReferenceLiftingLine(nominal, m0, kB, k, Options(c)));
     }
 }
 
@@ -161,6 +161,11 @@ TEST(LiftingLineOperator, KeyCoversThePlanform) {
   Eigen::VectorXd other_mesh = Eigen::VectorXd::LinSpaced(9, 0.0, 1.6);
   EXPECT_NE(key, LiftingLineSampling::Of(w, other_mesh, kB, 0.3, o)->Key());
   EXPECT_EQ(key, key_of(eta, kB, 0.3, o));  // applied in Apply, not part of the operator
+
+  // Modes on another mesh are refused.
+  auto op = LiftingLineOperator::Create(*LiftingLineSampling::Of(w, other_mesh, kB, 0.3, o));
+  ASSERT_TRUE(op.ok());
+  EXPECT_EQ(op->Apply(m).status().code(), StatusCode::kInvalidArgument);
 }
 
 void ExpectSameTable(const AeroTable& got, const AeroTable& want) {
