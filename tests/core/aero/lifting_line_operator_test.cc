@@ -7,6 +7,9 @@
 // diagnosis's fits change).
 #include "core/aero/lifting_line_operator.h"
 
+#include <optional>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "core/aero/aero_table.h"
@@ -250,6 +253,28 @@ TEST(LiftingLineOperatorCache, TableBuildReusesOperators) {
   EXPECT_EQ(cache.stats().hits, 20u);
   EXPECT_EQ(cache.stats().misses, 40u);
   ExpectSameTable(*t5, *AeroTable::Build(changed, m1, plate));
+}
+
+// The server's workers share one cache: concurrent builds (hits and misses of the same keys).
+TEST(LiftingLineOperatorCache, SharedBetweenThreads) {
+  LiftingLineOperatorCache cache;
+  const AeroSettings st = LiftingLineSettings();
+  const structure::WingStructure w0 = Kth(), w1 = KthChangedModes();
+  const structure::ModalModel m0 = Modes(w0), m1 = Modes(w1);
+  std::vector<std::optional<AeroTable>> out(4);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < 4; ++t)
+    pool.emplace_back([&, t] {
+      auto r = AeroTable::Build(t % 2 ? w1 : w0, t % 2 ? m1 : m0, st, 0.0, {}, &cache);
+      if (r.ok()) out[t].emplace(std::move(r).value());
+    });
+  for (auto& th : pool) th.join();
+  for (int t = 0; t < 4; ++t) {
+    ASSERT_TRUE(out[t].has_value());
+    ExpectSameTable(*out[t], *AeroTable::Build(t % 2 ? w1 : w0, t % 2 ? m1 : m0, st));
+  }
+  EXPECT_EQ(cache.stats().entries, 10u);
+  EXPECT_EQ(cache.stats().hits + cache.stats().misses, 40u);
 }
 
 TEST(LiftingLineOperatorCache, EvictsBeyondItsBound) {
