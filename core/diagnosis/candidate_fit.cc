@@ -294,31 +294,28 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
       x0.push_back(warm ? o.start_correction.c(r, j).imag() : 0.0);
     }
   x0 = Clamp(x0, lo, hi);
-  std::vector<double> best = x0;
-  double best_cost = prob.Cost(x0.data());
-  {
-    std::vector<double> xn = x0;
-    int k = 0;
-    for (const EffectSpec& s : L.specs)
-      for (const ParamSpec& p : s.params) xn[k++] = p.log ? std::log(p.null_value) : p.null_value;
-    xn = Clamp(xn, lo, hi);
-    const double c = prob.Cost(xn.data());
-    if (c < best_cost) {
-      best_cost = c;
-      best = xn;
-    }
-  }
-  if (o.start.empty()) {
-    // A scan of the first parameter, where the effect's size lives. The root springs
-    // are scanned together (a compliant clamp softens bending and torsion alike);
-    // an added mass over mass x span station (its place decides which modes move).
+  // The best start from x0 and the null effect, then a scan of the first parameter,
+  // where the effect's size lives. The root springs are scanned together (a compliant
+  // clamp softens bending and torsion alike); an added mass over mass x span station
+  // (its place decides which modes move).
+  auto best_start = [&](const std::vector<double>& from0, double* best_cost) {
+    std::vector<double> best = from0;
+    *best_cost = prob.Cost(from0.data());
     auto cost_at = [&](const std::vector<double>& x) {
       const double c = prob.Cost(x.data());
-      if (c < best_cost) {
-        best_cost = c;
+      if (c < *best_cost) {
+        *best_cost = c;
         best = x;
       }
     };
+    {
+      std::vector<double> xn = from0;
+      int k = 0;
+      for (const EffectSpec& s : L.specs)
+        for (const ParamSpec& p : s.params) xn[k++] = p.log ? std::log(p.null_value) : p.null_value;
+      cost_at(Clamp(xn, lo, hi));
+    }
+    if (!o.start.empty()) return best;
     int k = 0;
     for (const EffectSpec& s : L.specs) {
       const int scan = s.rebuilds ? (s.effect == Effect::kRootFlexibility ? 7 : 3) : 9;
@@ -338,31 +335,66 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
       }
       k += static_cast<int>(s.params.size());
     }
-  }
-  if (!std::isfinite(best_cost))
-    return Status(StatusCode::kNumericalIssue, "hypothesis " + h.Name() + ": the model fails at the starting values");
-  ceres::Problem problem;
-  std::vector<double> x = best;
-  problem.AddResidualBlock(new FdCost(prob, lo, hi), nullptr, x.data());
-  for (int k = 0; k < L.size(); ++k) {
-    problem.SetParameterLowerBound(x.data(), k, lo[k]);
-    problem.SetParameterUpperBound(x.data(), k, hi[k]);
-  }
+    return best;
+  };
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
-  bool rebuilds = false;
-  for (const EffectSpec& s : L.specs) rebuilds = rebuilds || s.rebuilds;
+  bool rebuilds = false, moves_modes = false;
+  for (const EffectSpec& s : L.specs) {
+    rebuilds = rebuilds || s.rebuilds;
+    moves_modes = moves_modes || s.effect == Effect::kRootFlexibility || s.effect == Effect::kAddedMass;
+  }
   so.max_num_iterations = rebuilds ? o.max_iterations_rebuild : o.max_iterations;
   so.function_tolerance = 1e-7;
   so.parameter_tolerance = 1e-8;
   so.num_threads = 1;
   so.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(so, &problem, &summary);
+  struct Solved {
+    std::vector<double> x;
+    double cost = std::numeric_limits<double>::infinity();
+    bool converged = false;
+  };
+  auto solve = [&](const std::vector<double>& start, double start_cost) {
+    Solved r{start, start_cost, false};
+    if (!std::isfinite(start_cost)) return r;
+    ceres::Problem problem;
+    std::vector<double> x = start;
+    problem.AddResidualBlock(new FdCost(prob, lo, hi), nullptr, x.data());
+    for (int k = 0; k < L.size(); ++k) {
+      problem.SetParameterLowerBound(x.data(), k, lo[k]);
+      problem.SetParameterUpperBound(x.data(), k, hi[k]);
+    }
+    ceres::Solver::Summary summary;
+    ceres::Solve(so, &problem, &summary);
+    r.converged = summary.termination_type == ceres::CONVERGENCE;
+    if (summary.final_cost <= start_cost) {
+      r.x = x;
+      r.cost = summary.final_cost;
+    }
+    return r;
+  };
+  double start_cost = 0.0;
+  const std::vector<double> start = best_start(x0, &start_cost);
+  Solved fit = solve(start, start_cost);
+  // Effects that move the modes also start from the nominal nuisance (factors 1, no
+  // correction): the `none` fit's per-mode correction belongs to the nominal modes and
+  // has absorbed part of the effect, a basin the fit could not leave (a compliant root
+  // on the lattice: chi2_eff 300 from the warm start, 2.2 from the cold one).
+  const bool warm_nuisance = warm || o.start_omega_factors.size() == L.n_modes;
+  if (moves_modes && warm_nuisance) {
+    std::vector<double> cold = x0;
+    for (int j = L.n_effect; j < L.size(); ++j) cold[j] = j < L.first_correction() ? 1.0 : 0.0;
+    double cold_cost = 0.0;
+    const std::vector<double> cold_start = best_start(Clamp(cold, lo, hi), &cold_cost);
+    Solved c = solve(cold_start, cold_cost);
+    if (c.cost < fit.cost) fit = std::move(c);
+  }
+  if (!std::isfinite(fit.cost))
+    return Status(StatusCode::kNumericalIssue, "hypothesis " + h.Name() + ": the model fails at the starting values");
+  std::vector<double> x = fit.x;
   FitResult out;
   out.hypothesis = h;
-  out.converged = summary.termination_type == ceres::CONVERGENCE;
-  if (!(summary.final_cost <= best_cost)) x = best;
+  out.converged = fit.converged;
   out.values = prob.Values(x.data());
   out.omega_factors = prob.Factors(x.data());
   out.n_params = L.n_effect;

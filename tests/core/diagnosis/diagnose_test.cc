@@ -160,6 +160,33 @@ TEST(Diagnose, RecoversATunnelBlockageThatTheCorrectionCannotAbsorb) {
   EXPECT_DOUBLE_EQ(r->updated_model.aero.blockage, c->values[0]);
 }
 
+// A compliant root on the lattice: the `none` fit's per-mode correction (made for the
+// nominal modes) absorbs part of the compliance, and from that warm start the fit stayed
+// in its basin (chi2_eff 300 on a tunnel case); effects that move the modes also start
+// from the nominal nuisance, and the springs are recovered within their intervals.
+TEST(Diagnose, RecoversACompliantRootOnTheLattice) {
+  aeroelastic::WingModel truth = Kth();
+  truth.aero.theory = aero::Theory::kDlm;
+  truth.structure.root_bending_stiffness = 400.0;
+  truth.structure.root_torsion_stiffness = 150.0;
+  DiagnosisOptions o = Options();
+  o.forward.theory = aero::Theory::kDlm;
+  o.candidates = {Effect::kRootFlexibility, Effect::kStructuralDamping, Effect::kSensorDelay};
+  auto r = Diagnose(Kth(), Synthetic(truth, 0.95, 29, 23), o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_FALSE(r->effects.empty());
+  EXPECT_EQ(r->effects[0], "root_flexibility");
+  const CandidateResult* c = FindCandidate(*r, "root_flexibility");
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->intervals.size(), 2u);
+  for (int k : {0, 1}) {
+    const double t = k == 0 ? 400.0 : 150.0;
+    EXPECT_LE(c->intervals[k].first, t) << c->param_names[k];
+    EXPECT_GE(c->intervals[k].second, t) << c->param_names[k];
+  }
+  EXPECT_LT(r->held_out_chi2.after, 1.3);
+}
+
 TEST(Diagnose, RecoversModalDampingPerMode) {
   aeroelastic::WingModel truth = Kth();
   truth.structure.modal_damping = {0.012, 0.004, 0.004, 0.02, 0.004};
