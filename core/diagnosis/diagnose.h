@@ -46,7 +46,7 @@ struct DiagnosisOptions {
   int pair_partners = 1;              ///< The best single is paired with this many runners-up.
   // Frozen from the development suite (virtual tunnel, seed 77, 70 cases, diagnosed on the
   // doublet lattice; never the sealed seed 2026), docs/diagnosis.md "Calibration".
-  double effect_threshold = 0.08;     ///< delta_0, for every effect ...
+  double effect_threshold = 0.01;     ///< delta_0, for every effect ...
   /// ... plus this effect's own delta_e (indexed by Effect; missing = 0): how much
   /// the effect lowers chi^2_eff on data without it, because the nominal model's
   /// remaining error resembles it (60th percentile of ln(chi2_none / chi2_e) on the
@@ -57,8 +57,8 @@ struct DiagnosisOptions {
       0.013,  // actuator
       0.013,  // sensor_delay
       0.120,  // structural_damping
-      0.042,  // added_mass
-      0.006,  // root_flexibility
+      0.057,  // added_mass
+      0.010,  // root_flexibility
       0.034,  // wall_blockage
   };
   double param_penalty = 0.01;        ///< c_p.
@@ -68,7 +68,7 @@ struct DiagnosisOptions {
   double chi2_floor = 0.5;
   double sharpness = 24.0;            ///< kappa.
   double unexplained_chi2 = 2.0;      ///< chi^2_eff / n left by the best fix above this ...
-  double unexplained_share = 0.35;    ///< ... and above this share of the nominal one: `unexplained`.
+  double unexplained_share = 0.5;     ///< ... and above this share of the nominal one: `unexplained`.
   std::optional<MeasuredFlutter> measured_flutter;
   /// p-k speeds for the flutter point before/after (empty = 0.5 u_min .. 3 u_max, step 0.25).
   std::vector<double> flutter_speeds_m_s;
