@@ -10,28 +10,12 @@
 #include "core/aero/aero_table.h"
 #include "core/aero/dlm/dlm_forces.h"
 #include "core/structure/modal_analysis.h"
+#include "tests/core/aero/dlm/rectangle_wing.h"
 
 namespace aeromu::dlm {
 namespace {
 
-structure::WingStructure Rectangle(double semispan, double chord) {
-  structure::WingStructure w;
-  w.semispan = semispan;
-  w.elements = 12;
-  w.modes = 4;
-  structure::Station s;
-  s.chord = chord;
-  s.elastic_axis = 0.4;
-  s.mass_axis = 0.45;
-  s.mass = 2.0;
-  s.inertia = 0.03;
-  s.EI = 50.0;
-  s.GJ = 30.0;
-  structure::Station t = s;
-  t.y = semispan;
-  w.stations = {s, t};
-  return w;
-}
+using testing::Rectangle;
 
 // Steady lift coefficient per radian of the whole (mirrored) rectangular plate.
 double SteadyLiftSlope(double aspect_ratio, int nc, int ns, double end_plate = 0.0) {

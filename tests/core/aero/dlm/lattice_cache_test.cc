@@ -7,26 +7,14 @@
 #include "core/aero/dlm/dlm_forces.h"
 #include "core/aero/dlm/lattice_cache.h"
 #include "core/structure/modal_analysis.h"
+#include "tests/core/aero/dlm/rectangle_wing.h"
 
 namespace aeromu::dlm {
 namespace {
 
+// A flapped rectangular wing of the given chord on a 1.2 m semispan.
 structure::WingStructure Rectangle(double chord) {
-  structure::WingStructure w;
-  w.semispan = 1.2;
-  w.elements = 10;
-  w.modes = 3;
-  structure::Station s;
-  s.chord = chord;
-  s.elastic_axis = 0.4;
-  s.mass_axis = 0.45;
-  s.mass = 2.0;
-  s.inertia = 0.03;
-  s.EI = 50.0;
-  s.GJ = 30.0;
-  structure::Station t = s;
-  t.y = w.semispan;
-  w.stations = {s, t};
+  structure::WingStructure w = testing::Rectangle(1.2, chord);
   w.flap = structure::Flap{0.3, 1.0, 0.8, 0.0, std::nullopt, std::nullopt};
   return w;
 }
