@@ -41,6 +41,15 @@ double MeanChord(const aeroelastic::WingModel& m) {
   return m.structure.stations.empty() ? 0.3 : c / static_cast<double>(m.structure.stations.size());
 }
 
+// EI/L or GJ/L of the root station (N m/rad); 30 N m/rad (the lab wing's EI/L) when
+// the model has no stations, which validation rejects anyway.
+double RootStiffnessScale(const aeroelastic::WingModel& m, double structure::Station::*stiffness) {
+  const double L = m.structure.semispan;
+  if (m.structure.stations.empty() || !(L > 0.0)) return 30.0;
+  const double v = m.structure.stations.front().*stiffness / L;
+  return v > 0.0 ? v : 30.0;
+}
+
 }  // namespace
 
 EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
@@ -81,12 +90,18 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
       s.rebuilds = true;
       s.signature = "in-vacuum frequencies lower at every speed (a function of omega)";
       break;
-    case Effect::kRootFlexibility:
-      s.params = {{"root_bending_stiffness", 20.0, 1e6, 3000.0, true, 1e6},
-                  {"root_torsion_stiffness", 20.0, 1e6, 3000.0, true, 1e6}};
+    case Effect::kRootFlexibility: {
+      // In units of the root section's own stiffness over the span (k L / EI = 1 is a
+      // spring as compliant as the whole beam): from half that to a clamp (3e4), the
+      // scan up to 1e3, where the lowest frequencies are within 0.1 % of clamped.
+      const double kb = RootStiffnessScale(model, &structure::Station::EI);
+      const double kt = RootStiffnessScale(model, &structure::Station::GJ);
+      s.params = {{"root_bending_stiffness", 0.5 * kb, 3e4 * kb, 100.0 * kb, true, 3e4 * kb, 1e3 * kb},
+                  {"root_torsion_stiffness", 0.5 * kt, 3e4 * kt, 100.0 * kt, true, 3e4 * kt, 1e3 * kt}};
       s.rebuilds = true;
       s.signature = "frequencies lower at every speed, the bending/torsion modes most";
       break;
+    }
     case Effect::kWallBlockage:
       s.params = {{"blockage", -0.05, 0.5, 0.05, false, 0.0}};
       s.signature = "the response of a higher airspeed: q up, k down, uniform on all outputs";

@@ -37,6 +37,9 @@ struct ParamSpec {
   /// Where the effect vanishes or is weakest in range (the nominal model's value):
   /// one of the fit's starts, so that a hypothesis never starts worse than `none`.
   double null_value = 0.0;
+  /// The upper end of the starting scan when it is below `hi` (0 = `hi`): past it the
+  /// effect has vanished for the wing's modes and a scan point there is wasted.
+  double scan_hi = 0.0;
 };
 
 struct EffectSpec {
@@ -49,8 +52,8 @@ struct EffectSpec {
   std::string signature;
 };
 
-/// The parameters of `e` for `model` (ranges scale with its span and chord; the
-/// damping has one value per mode).
+/// The parameters of `e` for `model` (ranges scale with its span and chord, the root
+/// springs with the root's EI/L and GJ/L; the damping has one value per mode).
 EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model);
 
 /// Writes the effect's physical values (in SpecFor order) into `model`.

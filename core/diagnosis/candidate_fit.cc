@@ -296,9 +296,11 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
   x0 = Clamp(x0, lo, hi);
   // The best start from x0 and the null effect, then a scan of the first parameter,
   // where the effect's size lives. The root springs are scanned together (a compliant
-  // clamp softens bending and torsion alike); an added mass over mass x span station
-  // (its place decides which modes move).
-  auto best_start = [&](const std::vector<double>& from0, double* best_cost) {
+  // clamp softens bending and torsion alike) or, with `root_grid`, over a grid of both:
+  // a soft root reorders the modes and the cost is then multimodal in the torsion
+  // spring (s77/c028: chi2_eff 230 from the diagonal scan, 2.5 from the grid). An added
+  // mass is scanned over mass x span station (its place decides which modes move).
+  auto best_start = [&](const std::vector<double>& from0, bool root_grid, double* best_cost) {
     std::vector<double> best = from0;
     *best_cost = prob.Cost(from0.data());
     auto cost_at = [&](const std::vector<double>& x) {
@@ -318,19 +320,36 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
     if (!o.start.empty()) return best;
     int k = 0;
     for (const EffectSpec& s : L.specs) {
-      const int scan = s.rebuilds ? (s.effect == Effect::kRootFlexibility ? 7 : 3) : 9;
       const std::vector<double> from = best;
-      for (int i = 0; i < scan; ++i) {
-        std::vector<double> x = from;
-        x[k] = lo[k] + (hi[k] - lo[k]) * (i + 0.5) / scan;
-        if (s.effect == Effect::kRootFlexibility) x[k + 1] = lo[k + 1] + (hi[k + 1] - lo[k + 1]) * (i + 0.5) / scan;
-        if (s.effect == Effect::kAddedMass) {
-          for (int j = 0; j < 3; ++j) {
-            x[k + 1] = lo[k + 1] + (hi[k + 1] - lo[k + 1]) * (j + 0.5) / 3;
+      // The i-th of n points of parameter j's scan range, inside its bounds.
+      auto at = [&](int j, int i, int n) {
+        const ParamSpec& p = s.params[j - k];
+        const double top = p.scan_hi > 0.0 ? std::min(hi[j], p.log ? std::log(p.scan_hi) : p.scan_hi) : hi[j];
+        return lo[j] + (top - lo[j]) * (i + 0.5) / n;
+      };
+      if (s.effect == Effect::kRootFlexibility && root_grid) {
+        const int n = std::max(2, o.root_scan_points);
+        for (int i = 0; i < n; ++i)
+          for (int j = 0; j < n; ++j) {
+            std::vector<double> x = from;
+            x[k] = at(k, i, n);
+            x[k + 1] = at(k + 1, j, n);
             cost_at(x);
           }
-        } else {
-          cost_at(x);
+      } else {
+        const int scan = s.rebuilds ? (s.effect == Effect::kRootFlexibility ? 7 : 3) : 9;
+        for (int i = 0; i < scan; ++i) {
+          std::vector<double> x = from;
+          x[k] = at(k, i, scan);
+          if (s.effect == Effect::kRootFlexibility) x[k + 1] = at(k + 1, i, scan);
+          if (s.effect == Effect::kAddedMass) {
+            for (int j = 0; j < 3; ++j) {
+              x[k + 1] = at(k + 1, j, 3);
+              cost_at(x);
+            }
+          } else {
+            cost_at(x);
+          }
         }
       }
       k += static_cast<int>(s.params.size());
@@ -374,18 +393,19 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
     return r;
   };
   double start_cost = 0.0;
-  const std::vector<double> start = best_start(x0, &start_cost);
+  const bool warm_nuisance = warm || o.start_omega_factors.size() == L.n_modes;
+  const std::vector<double> start = best_start(x0, !(moves_modes && warm_nuisance), &start_cost);
   Solved fit = solve(start, start_cost);
   // Effects that move the modes also start from the nominal nuisance (factors 1, no
   // correction): the `none` fit's per-mode correction belongs to the nominal modes and
   // has absorbed part of the effect, a basin the fit could not leave (a compliant root
-  // on the lattice: chi2_eff 300 from the warm start, 2.2 from the cold one).
-  const bool warm_nuisance = warm || o.start_omega_factors.size() == L.n_modes;
+  // on the lattice: chi2_eff 300 from the warm start, 2.2 from the cold one). The
+  // root's grid scan runs once, from the cold start.
   if (moves_modes && warm_nuisance) {
     std::vector<double> cold = x0;
     for (int j = L.n_effect; j < L.size(); ++j) cold[j] = j < L.first_correction() ? 1.0 : 0.0;
     double cold_cost = 0.0;
-    const std::vector<double> cold_start = best_start(Clamp(cold, lo, hi), &cold_cost);
+    const std::vector<double> cold_start = best_start(Clamp(cold, lo, hi), true, &cold_cost);
     Solved c = solve(cold_start, cold_cost);
     if (c.cost < fit.cost) fit = std::move(c);
   }

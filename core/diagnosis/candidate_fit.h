@@ -40,6 +40,9 @@ struct FitOptions {
   double omega_bound = 0.015;          ///< |factor - 1| <= this (a GVT-identified frequency).
   int max_iterations = 20;
   int max_iterations_rebuild = 10;  ///< For effects that rebuild the modes or the table.
+  /// Points per spring of the root-flexibility start's grid (log-spaced over the
+  /// spec's scan range, both springs: root_scan_points^2 rebuilds).
+  int root_scan_points = 10;
   /// Starting values per effect (physical, SpecFor order); empty = the spec's starts
   /// and a coarse scan of the first parameter.
   std::vector<std::vector<double>> start;

@@ -154,8 +154,8 @@ FitOptions WarmStart(const DiagnosisOptions& o, const FitResult& none) {
 
 }  // namespace
 
-std::vector<FitResult> FitSingles(const DiagnosisSetup& s, const FitResult& none, const DiagnosisOptions& o,
-                                  std::size_t begin, std::size_t end) {
+SingleFits FitSingles(const DiagnosisSetup& s, const FitResult& none, const DiagnosisOptions& o, std::size_t begin,
+                      std::size_t end) {
   end = std::min(end, o.candidates.size());
   begin = std::min(begin, end);
   const FitOptions warm = WarmStart(o, none);
@@ -164,14 +164,18 @@ std::vector<FitResult> FitSingles(const DiagnosisSetup& s, const FitResult& none
   std::vector<StatusOr<FitResult>> fits(singles.size(), Status(StatusCode::kInternal, "not run"));
   ForEach(o.parallel_for, static_cast<int>(singles.size()),
           [&](int i) { fits[i] = FitHypothesis(*s.forward, singles[i], warm); });
-  std::vector<FitResult> done;
-  for (auto& f : fits)
-    if (f.ok()) done.push_back(std::move(*f));
-  return done;
+  SingleFits out;
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    if (fits[i].ok())
+      out.fits.push_back(std::move(*fits[i]));
+    else
+      out.failed.push_back({singles[i].Name(), fits[i].status().message()});
+  }
+  return out;
 }
 
 StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector<FitResult> done,
-                                            const DiagnosisOptions& o) {
+                                            const DiagnosisOptions& o, std::vector<FailedFit> failed) {
   if (done.empty() || !done[0].hypothesis.effects.empty())
     return InvalidArgument("ConcludeDiagnosis: the fits must start with `none`");
   const aeroelastic::WingModel& model = s.model;
@@ -186,6 +190,7 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   res.cells = s.cells;
   res.poles = s.poles;
   res.signatures = s.signatures;
+  res.failed_fits = failed;
   const std::vector<std::complex<double>>& windowed = s.windowed;
   const std::vector<bool> all(d.num_speeds(), true);
   const aeroelastic::AeroelasticSystem& nominal = fm.nominal_system().system;
@@ -210,8 +215,14 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
       fo.start = {a.values[0], b.values[0]};
       pf[i] = FitHypothesis(fm, Hypothesis{{a.hypothesis.effects[0], b.hypothesis.effects[0]}}, fo);
     });
-    for (auto& f : pf)
-      if (f.ok()) done.push_back(std::move(*f));
+    for (std::size_t i = 0; i < pf.size(); ++i) {
+      if (pf[i].ok()) {
+        done.push_back(std::move(*pf[i]));
+      } else {
+        const Hypothesis h{{done[pairs[i].first].hypothesis.effects[0], done[pairs[i].second].hypothesis.effects[0]}};
+        res.failed_fits.push_back({h.Name(), pf[i].status().message()});
+      }
+    }
   }
   std::vector<double> S(done.size());
   for (std::size_t i = 0; i < done.size(); ++i) S[i] = score(done[i]);
@@ -293,6 +304,13 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
                          " of the nominal " + Fmt(chi2_none));
     res.candidates.push_back(std::move(u));
   }
+  for (const FailedFit& f : failed) {
+    CandidateResult c;
+    c.effect = f.hypothesis;
+    c.score = c.held_out_chi2 = c.fit_chi2_eff = std::nan("");
+    c.evidence.push_back("the fit failed: " + f.error);
+    res.candidates.push_back(std::move(c));
+  }
   std::stable_sort(res.candidates.begin(), res.candidates.end(),
                    [](const CandidateResult& a, const CandidateResult& b) { return a.probability > b.probability; });
   for (int i : rank)
@@ -359,9 +377,9 @@ StatusOr<DiagnosisResult> Diagnose(const aeroelastic::WingModel& model, const st
     AEROMU_ASSIGN_OR_RETURN(FitResult none, FitNone(setup, o));
     fits.push_back(std::move(none));
   }
-  std::vector<FitResult> singles = FitSingles(setup, fits[0], o, 0, o.candidates.size());
-  fits.insert(fits.end(), std::make_move_iterator(singles.begin()), std::make_move_iterator(singles.end()));
-  return ConcludeDiagnosis(setup, std::move(fits), o);
+  SingleFits singles = FitSingles(setup, fits[0], o, 0, o.candidates.size());
+  fits.insert(fits.end(), std::make_move_iterator(singles.fits.begin()), std::make_move_iterator(singles.fits.end()));
+  return ConcludeDiagnosis(setup, std::move(fits), o, std::move(singles.failed));
 }
 
 }  // namespace aeromu::diagnosis

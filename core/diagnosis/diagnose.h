@@ -58,7 +58,7 @@ struct DiagnosisOptions {
       0.013,  // sensor_delay
       0.120,  // structural_damping
       0.057,  // added_mass
-      0.010,  // root_flexibility
+      0.017,  // root_flexibility
       0.034,  // wall_blockage
   };
   double param_penalty = 0.01;        ///< c_p.
@@ -89,6 +89,13 @@ struct CandidateResult {
   std::vector<std::string> evidence;
 };
 
+/// A hypothesis whose fit failed (e.g. its model fails at every start): reported
+/// with the reason, never left out silently.
+struct FailedFit {
+  std::string hypothesis;  ///< Hypothesis::Name(), e.g. "root_flexibility" or "a+b".
+  std::string error;
+};
+
 struct HypothesisSummary {
   std::string name;
   double score = 0.0, probability = 0.0, chi2_eff_per_point = 0.0, held_out_chi2 = 0.0;
@@ -117,6 +124,7 @@ struct DiagnosisResult {
   std::vector<HypothesisSummary> hypotheses;   ///< Every fit, pairs included, best first.
   std::vector<std::string> effects;            ///< The selected explanation.
   std::vector<std::string> confounded_with;
+  std::vector<FailedFit> failed_fits;          ///< Singles and pairs whose fit failed.
   // HOW FAR (held-out speeds, the model FRF as `aeromu frf` gives it)
   aeroelastic::WingModel updated_model;
   BeforeAfter held_out_chi2, magnitude_db_rms, phase_deg_rms, one_minus_frac;
@@ -150,17 +158,22 @@ StatusOr<DiagnosisSetup> SetUpDiagnosis(const aeroelastic::WingModel& model,
 /// correction). Every other hypothesis starts from it.
 StatusOr<FitResult> FitNone(const DiagnosisSetup& setup, const DiagnosisOptions& options);
 
+struct SingleFits {
+  std::vector<FitResult> fits;    ///< In candidate order.
+  std::vector<FailedFit> failed;  ///< In candidate order.
+};
+
 /// The single-candidate hypotheses options.candidates[begin, end), started from
-/// `none`, in candidate order; a fit that fails is left out (options.parallel_for
-/// runs them).
-std::vector<FitResult> FitSingles(const DiagnosisSetup& setup, const FitResult& none, const DiagnosisOptions& options,
-                                  std::size_t begin, std::size_t end);
+/// `none` (options.parallel_for runs them).
+SingleFits FitSingles(const DiagnosisSetup& setup, const FitResult& none, const DiagnosisOptions& options,
+                      std::size_t begin, std::size_t end);
 
 /// WHICH and HOW FAR from the fitted hypotheses, `none` first and then the
 /// singles in candidate order: the pair fit(s) of the best single with the
 /// runners-up, ranking and probabilities, the written model, before/after.
+/// `failed` (the singles that failed) are reported as candidates of probability 0.
 StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& setup, std::vector<FitResult> fits,
-                                            const DiagnosisOptions& options);
+                                            const DiagnosisOptions& options, std::vector<FailedFit> failed = {});
 
 /// The four stages in one call.
 StatusOr<DiagnosisResult> Diagnose(const aeroelastic::WingModel& model, const std::vector<io::MeasuredFrfRow>& rows,

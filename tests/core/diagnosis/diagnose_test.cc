@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "core/aeroelastic/frequency_response.h"
+#include "core/aeroelastic/pk_method.h"
 #include "core/aeroelastic/wing_system.h"
 #include "core/diagnosis/diagnose.h"
 #include "core/io/model_file.h"
@@ -185,6 +186,51 @@ TEST(Diagnose, RecoversACompliantRootOnTheLattice) {
     EXPECT_GE(c->intervals[k].second, t) << c->param_names[k];
   }
   EXPECT_LT(r->held_out_chi2.after, 1.3);
+}
+
+// A root far softer than the beam (k L / EI = 5.6 and 3.3): the torsion mode falls
+// below the second bending mode and the cost is multimodal in the torsion spring. The
+// start's grid over both springs must find the basin (without it: the diagonal scan's
+// fit ends on the torsion spring's lower bound, chi2/n ~ 200, as on s77/c047). The
+// updated model's flutter point is then the truth model's (same p-k solver, speeds
+// 0.25 m/s apart: to 1 %).
+TEST(Diagnose, RecoversAVerySoftRootOnTheLattice) {
+  aeroelastic::WingModel truth = Kth();
+  truth.aero.theory = aero::Theory::kDlm;
+  truth.structure.root_bending_stiffness = 170.0;
+  truth.structure.root_torsion_stiffness = 70.0;
+  DiagnosisOptions o = Options();
+  o.forward.theory = aero::Theory::kDlm;
+  o.candidates = {Effect::kRootFlexibility, Effect::kStructuralDamping, Effect::kSensorDelay};
+  o.flutter_speeds_m_s.clear();
+  for (double u = 8.0; u <= 22.0 + 1e-9; u += 0.25) o.flutter_speeds_m_s.push_back(u);
+  auto r = Diagnose(Kth(), Synthetic(truth, 0.95, 29, 31), o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_FALSE(r->effects.empty());
+  EXPECT_EQ(r->effects[0], "root_flexibility");
+  const CandidateResult* c = FindCandidate(*r, "root_flexibility");
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->intervals.size(), 2u);
+  for (int k : {0, 1}) {
+    const double t = k == 0 ? 170.0 : 70.0;
+    EXPECT_LE(c->intervals[k].first, t) << c->param_names[k];
+    EXPECT_GE(c->intervals[k].second, t) << c->param_names[k];
+  }
+  EXPECT_LT(r->held_out_chi2.after, 1.3);
+  auto ws = aeroelastic::BuildWingSystem(truth, "", nullptr, {});
+  ASSERT_TRUE(ws.ok());
+  auto pk = aeroelastic::SolvePk(ws->system, o.flutter_speeds_m_s);
+  ASSERT_TRUE(pk.ok());
+  double v_truth = 0.0;
+  for (const auto& x : pk->crossings)
+    if (x.kind == aeroelastic::CrossingKind::kOnset && !x.divergence) {
+      v_truth = x.speed_m_s;
+      break;
+    }
+  ASSERT_GT(v_truth, 0.0);
+  ASSERT_TRUE(r->flutter_after.found);
+  EXPECT_NEAR(r->flutter_after.speed_m_s, v_truth, 0.01 * v_truth);
+  EXPECT_LT(std::abs(r->flutter_after.speed_m_s - v_truth), std::abs(r->flutter_before.speed_m_s - v_truth));
 }
 
 TEST(Diagnose, RecoversModalDampingPerMode) {
