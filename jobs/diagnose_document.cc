@@ -187,6 +187,7 @@ json Detail(const DiagnosisResult& r) {
   d["hypotheses"] = std::move(hyp);
   d["effects"] = r.effects;
   d["confounded_with"] = r.confounded_with;
+  d["failed_fits"] = FailedFitsJson(r.failed_fits);
   d["updated_model_toml"] = io::WriteModel(r.updated_model);
   d["held_out_chi2"] = BeforeAfterJson(r.held_out_chi2);
   d["magnitude_db_rms"] = BeforeAfterJson(r.magnitude_db_rms);
@@ -207,6 +208,18 @@ json Detail(const DiagnosisResult& r) {
   d["fit_before"] = Complexes(r.fit_before);
   d["fit_after"] = Complexes(r.fit_after);
   return d;
+}
+
+// Absent in documents of builds that dropped failed fits: read as none.
+std::vector<diagnosis::FailedFit> GetFailedFits(const json& d, const char* key, const std::string& w) {
+  std::vector<diagnosis::FailedFit> out;
+  if (!d.contains(key)) return out;
+  const json& a = A(d, key, w);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::string fw = Item(w, key, i);
+    out.push_back({S(a[i], "effects", fw), S(a[i], "error", fw)});
+  }
+  return out;
 }
 
 DiagnosisResult ReadDetail(const json& d, diagnosis::DataSet data) {
@@ -265,6 +278,7 @@ DiagnosisResult ReadDetail(const json& d, diagnosis::DataSet data) {
   }
   r.effects = GetStrings(d, "effects", w);
   r.confounded_with = GetStrings(d, "confounded_with", w);
+  r.failed_fits = GetFailedFits(d, "failed_fits", w);
   StatusOr<aeroelastic::WingModel> m = io::ParseModel(S(d, "updated_model_toml", w), "diagnosis result");
   if (!m.ok()) throw Bad{w + ".updated_model_toml: " + m.status().message()};
   r.updated_model = std::move(m).value();
@@ -355,6 +369,7 @@ json DiagnosisJson(const diagnosis::DiagnosisResult& r) {
                    {"params", h.params}});
   j["hypotheses"] = hyp;
   j["diagnosis"] = {{"effects", r.effects}, {"confounded_with", r.confounded_with}};
+  j["failed_fits"] = FailedFitsJson(r.failed_fits);
   json sh;
   sh["held_out_chi2"] = {{"before", Num(r.held_out_chi2.before)}, {"after", Num(r.held_out_chi2.after)}};
   sh["held_out_chi2_windowed"] = {{"before", Num(r.held_out_chi2_windowed.before)},
@@ -457,6 +472,16 @@ StatusOr<FitResult> ReadFit(const json& j) {
     f.prediction = GetComplexes(j, "prediction", w);
     return f;
   });
+}
+
+json FailedFitsJson(const std::vector<diagnosis::FailedFit>& failed) {
+  json a = json::array();
+  for (const auto& f : failed) a.push_back({{"effects", f.hypothesis}, {"error", f.error}});
+  return a;
+}
+
+StatusOr<std::vector<diagnosis::FailedFit>> ReadFailedFits(const json& doc, const char* key) {
+  return Reading("diagnose", [&] { return GetFailedFits(doc, key, "document"); });
 }
 
 }  // namespace aeromu::jobs

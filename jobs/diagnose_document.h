@@ -1,7 +1,7 @@
 // The documents of the diagnose job kind (jobs/diagnose_jobs.cc).
 //
 //  * A fits document, what a range of the candidates gives before the merge:
-//    {"none": FIT, "fits": [FIT, ...]}, every fitted hypothesis with its values,
+//    {"none": FIT, "fits": [FIT, ...], "failed": FAILED}, every fitted hypothesis with its values,
 //    nuisance, chi^2 and prediction at every data point, so that the merged
 //    fits conclude (diagnosis::ConcludeDiagnosis) to the bits of the whole
 //    diagnosis wherever they ran.
@@ -38,6 +38,11 @@ nlohmann::json DiagnosisDocument(const diagnosis::DiagnosisResult& r);
 /// computed from (the client's own rows, diagnosis::BuildDataSet), which the
 /// document does not repeat. kInvalidArgument naming the field if malformed.
 StatusOr<diagnosis::DiagnosisResult> ReadDiagnosisDocument(const nlohmann::json& doc, diagnosis::DataSet data);
+
+/// The hypotheses whose fit failed: [{"effects": "a" or "a+b", "error": "..."}];
+/// ReadFailedFits reads doc[key], none when absent.
+nlohmann::json FailedFitsJson(const std::vector<diagnosis::FailedFit>& failed);
+StatusOr<std::vector<diagnosis::FailedFit>> ReadFailedFits(const nlohmann::json& doc, const char* key);
 
 /// One fitted hypothesis, without loss.
 nlohmann::json FitJson(const diagnosis::FitResult& f);

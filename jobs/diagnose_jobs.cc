@@ -141,9 +141,14 @@ Status ConcludeFits(const diagnosis::DiagnosisSetup& setup, diagnosis::Diagnosis
     fits.push_back(std::move(fit));
   }
   AEROMU_RETURN_IF_ERROR(CheckFits(setup, o, fits));
+  AEROMU_ASSIGN_OR_RETURN(std::vector<diagnosis::FailedFit> failed, ReadFailedFits(doc, "failed"));
+  for (std::size_t i = 0; i < failed.size(); ++i)
+    if (!diagnosis::ParseEffect(failed[i].hypothesis).ok())
+      return InvalidArgument("diagnose: failed[" + std::to_string(i) + "].effects = \"" + failed[i].hypothesis +
+                             "\": not a candidate effect");
   // The pair fit(s) and the four before/after figures on this job's helpers.
   o.parallel_for = TableParallelFor();
-  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisResult r, diagnosis::ConcludeDiagnosis(setup, std::move(fits), o));
+  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisResult r, diagnosis::ConcludeDiagnosis(setup, std::move(fits), o, std::move(failed)));
   json out = DiagnosisDocument(r);
   if (doc.contains("provenance")) out["provenance"] = std::move(doc["provenance"]);
   doc = std::move(out);
@@ -167,14 +172,16 @@ class DiagnoseJob final : public PreparedJob {
   StatusOr<json> Run(std::size_t begin, std::size_t end, std::stop_token stop,
                      const PointProgress& on_point) const override {
     json fits = json::array();
+    std::vector<diagnosis::FailedFit> failed;
     for (std::size_t i = begin; i < end; ++i) {
       if (stop.stop_requested()) return Cancelled("cancelled at candidate " + std::to_string(i));
       // One candidate per call: the executor's workers spread the candidates.
-      for (const diagnosis::FitResult& f : diagnosis::FitSingles(setup_, none_fit_, o_, i, i + 1))
-        fits.push_back(FitJson(f));
+      diagnosis::SingleFits one = diagnosis::FitSingles(setup_, none_fit_, o_, i, i + 1);
+      for (const diagnosis::FitResult& f : one.fits) fits.push_back(FitJson(f));
+      failed.insert(failed.end(), one.failed.begin(), one.failed.end());
       if (on_point) on_point(i + 1 - begin);
     }
-    return json{{"none", none_}, {"fits", std::move(fits)}};
+    return json{{"none", none_}, {"fits", std::move(fits)}, {"failed", FailedFitsJson(failed)}};
   }
 
   Status Conclude(json& merged, std::stop_token stop) const override {
@@ -224,6 +231,12 @@ Status MergeDiagnose(json& merged, json& part, std::size_t) {
   if (merged["none"] != part["none"])
     return Status(StatusCode::kFailedPrecondition,
                   "diagnose: the chunks fitted different `none` hypotheses (other data, model or settings)");
+  // Failed fits in candidate order, as the fits (a chunk of an older build has none).
+  if (part.contains("failed")) {
+    if (!part["failed"].is_array()) return InvalidArgument("diagnose: \"failed\": not a list");
+    if (!merged.contains("failed")) merged["failed"] = json::array();
+    AEROMU_RETURN_IF_ERROR(AppendPoints(merged["failed"], part["failed"]));
+  }
   return AppendPoints(merged["fits"], part["fits"]);
 }
 

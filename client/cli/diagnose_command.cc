@@ -143,6 +143,7 @@ Status RunDiagnose(const DiagnoseArgs& a, std::ostream& out, std::ostream& err) 
       std::snprintf(line, sizeof line, " %-20s %11.3f  %13.3g\n", c.effect.c_str(), c.probability, c.held_out_chi2);
       out << line;
     }
+    for (const auto& f : r.failed_fits) out << " fit failed: " << f.hypothesis << ": " << f.error << "\n";
     out << "\nheld-out chi2: " << r.held_out_chi2.before << " -> " << r.held_out_chi2.after << "\n";
     if (r.flutter_before.found && r.flutter_after.found)
       out << "flutter: " << r.flutter_before.speed_m_s << " m/s -> " << r.flutter_after.speed_m_s << " m/s\n";

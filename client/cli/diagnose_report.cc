@@ -217,6 +217,10 @@ Status WriteReport(const std::string& dir, const diagnosis::DiagnosisResult& r, 
     }
     md << " |\n";
   }
+  if (!r.failed_fits.empty()) {
+    md << "\nFits that failed (left out of the ranking):\n\n";
+    for (const auto& f : r.failed_fits) md << "* " << f.hypothesis << ": " << f.error << "\n";
+  }
   md << "\nEvidence for the best candidates:\n\n";
   for (std::size_t i = 0; i < std::min<std::size_t>(3, r.candidates.size()); ++i) {
     md << "* **" << r.candidates[i].effect << "**: ";

@@ -177,6 +177,73 @@ TEST(DiagnoseJob, TwoChunksMergedAndConcludedAreTheWholeJob) {
   EXPECT_EQ(bad.status().code(), StatusCode::kFailedPrecondition) << bad.status();
 }
 
+// A candidate whose fit failed on its server travels in the chunk's "failed" list
+// and is reported, not dropped: a candidate of probability 0 with the reason, and in
+// "failed_fits"; the rest is the direct conclusion without that fit.
+TEST(DiagnoseJob, AFailedFitTravelsWithItsChunkAndIsReported) {
+  const JobRequest req = testing::SmallDiagnosisRequest();
+  std::vector<json> docs;
+  for (const JobRequest& p : SplitJob(req, 2)) {
+    StatusOr<json> d = RunJobDocument(p, nullptr);
+    ASSERT_TRUE(d.ok()) << d.status();
+    ASSERT_TRUE(d->contains("failed"));
+    EXPECT_TRUE((*d)["failed"].empty());
+    docs.push_back(json::parse(d->dump()));
+  }
+  const std::string why = "hypothesis structural_damping: the model fails at the starting values";
+  ASSERT_EQ(docs[1]["fits"].size(), 1u);  // structural_damping
+  docs[1]["fits"] = json::array();
+  docs[1]["failed"] = json::array({{{"effects", "structural_damping"}, {"error", why}}});
+  StatusOr<json> merged = MergeResultDocuments(JobKind::kDiagnose, docs);
+  ASSERT_TRUE(merged.ok()) << merged.status();
+  ASSERT_TRUE(ConcludeMerged(req, &*merged).ok());
+  const json printed = json::parse(Printed(*merged));
+  ASSERT_EQ(printed["failed_fits"].size(), 1u);
+  EXPECT_EQ(printed["failed_fits"][0]["effects"], "structural_damping");
+  EXPECT_EQ(printed["failed_fits"][0]["error"], why);
+  double total = 0.0;
+  bool listed = false;
+  for (const json& c : printed["candidates"]) {
+    total += c["probability"].get<double>();
+    if (c["effect"] == "structural_damping") {
+      listed = true;
+      EXPECT_EQ(c["probability"].get<double>(), 0.0);
+      EXPECT_TRUE(c["held_out_chi2"].is_null());
+      EXPECT_EQ(c["evidence"][0], "the fit failed: " + why);
+    }
+  }
+  EXPECT_TRUE(listed);
+  EXPECT_NEAR(total, 1.0, 1e-12);
+
+  // The direct conclusion of the same fits, given the same failure.
+  const diagnosis::DiagnosisOptions o = testing::SmallDiagnosisOptions();
+  auto setup = diagnosis::SetUpDiagnosis(testing::KthModel(), testing::SmallDiagnosisRows(), o, "data");
+  ASSERT_TRUE(setup.ok()) << setup.status();
+  auto none = diagnosis::FitNone(*setup, o);
+  ASSERT_TRUE(none.ok()) << none.status();
+  std::vector<diagnosis::FitResult> fits{*none};
+  diagnosis::SingleFits singles = diagnosis::FitSingles(*setup, *none, o, 0, 2);  // actuator, sensor_delay
+  ASSERT_EQ(singles.fits.size(), 2u);
+  EXPECT_TRUE(singles.failed.empty());
+  fits.insert(fits.end(), singles.fits.begin(), singles.fits.end());
+  auto direct = diagnosis::ConcludeDiagnosis(*setup, fits, o, {{"structural_damping", why}});
+  ASSERT_TRUE(direct.ok()) << direct.status();
+  EXPECT_EQ(printed.dump(), DiagnosisJson(*direct).dump());
+
+  // The result document gives the failures back.
+  auto back = DiagnosisResultOf(req, *merged);
+  ASSERT_TRUE(back.ok()) << back.status();
+  ASSERT_EQ(back->failed_fits.size(), 1u);
+  EXPECT_EQ(back->failed_fits[0].error, why);
+
+  // A failure that names no candidate effect: refused, naming it.
+  docs[1]["failed"][0]["effects"] = "warp_drive";
+  json bad = MergeResultDocuments(JobKind::kDiagnose, docs).value();
+  const Status s = ConcludeMerged(req, &bad);
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument) << s;
+  EXPECT_NE(s.message().find("failed[0].effects = \"warp_drive\""), std::string::npos) << s;
+}
+
 TEST(DiagnoseJob, FitDocumentsAreExactWithNonFiniteNumbers) {
   diagnosis::FitResult f;
   f.hypothesis.effects = {diagnosis::Effect::kActuator, diagnosis::Effect::kSensorDelay};
