@@ -38,6 +38,25 @@ std::vector<std::pair<std::size_t, std::size_t>> ChunkRanges(std::size_t n, std:
   return out;
 }
 
+std::vector<std::vector<std::size_t>> CostBalancedChunks(const std::vector<double>& cost, std::size_t chunks) {
+  const std::size_t n = cost.size();
+  chunks = std::max<std::size_t>(1, std::min(chunks, n));
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  std::vector<std::vector<std::size_t>> out(chunks);
+  std::vector<double> load(chunks, 0.0);
+  for (std::size_t i : order) {
+    const std::size_t c = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+    out[c].push_back(i);
+    load[c] += cost[i];
+  }
+  std::erase_if(out, [](const std::vector<std::size_t>& g) { return g.empty(); });
+  for (auto& g : out) std::sort(g.begin(), g.end());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 void PinEnvelope(JobRequest* r) {
   double u = 0.0, f = 0.0;
   auto speed = [&](double v) {

@@ -36,6 +36,11 @@ std::vector<JobRequest> SplitJob(const JobRequest& request, int max_chunks);
 /// [begin, end) of `chunks` contiguous, as even as possible ranges of `n` points.
 std::vector<std::pair<std::size_t, std::size_t>> ChunkRanges(std::size_t n, std::size_t chunks);
 
+/// At most `chunks` non-empty groups of the indices of `cost` of about equal total cost
+/// (longest first onto the lightest group; LPT, within 4/3 of the best), each group in
+/// ascending index order, groups by their first index.
+std::vector<std::vector<std::size_t>> CostBalancedChunks(const std::vector<double>& cost, std::size_t chunks);
+
 /// Merges the result documents of a kind's chunks, given in chunk order, into
 /// the whole job's document. kFailedPrecondition when the chunks' "provenance"
 /// differs (they ran on other tables or settings, so the merge would not have

@@ -97,8 +97,8 @@ StatusOr<diagnosis::DiagnosisSetup> SetUp(const JobRequest& r, const diagnosis::
 
 // Fits from documents (a server's, maybe another build's) are what the
 // conclusion indexes blindly: `none` first, then single candidates of the
-// request in its order, values and intervals per the effect's parameters, a
-// prediction at every data point.
+// request in its order (SortFits), each once, values and intervals per the
+// effect's parameters, a prediction at every data point.
 Status CheckFits(const diagnosis::DiagnosisSetup& setup, const diagnosis::DiagnosisOptions& o,
                  const std::vector<diagnosis::FitResult>& fits) {
   const std::size_t n = setup.data->points.size();
@@ -117,7 +117,10 @@ Status CheckFits(const diagnosis::DiagnosisSetup& setup, const diagnosis::Diagno
     const diagnosis::Effect e = f.hypothesis.effects[0];
     const auto at = std::find(o.candidates.begin() + static_cast<std::ptrdiff_t>(next), o.candidates.end(), e);
     if (at == o.candidates.end())
-      return InvalidArgument(which + " = " + diagnosis::EffectName(e) + ": not a later candidate of the request");
+      return InvalidArgument(which + " = " + diagnosis::EffectName(e) +
+                             (std::find(o.candidates.begin(), o.candidates.end(), e) == o.candidates.end()
+                                  ? ": not a candidate of the request"
+                                  : ": fitted twice"));
     next = static_cast<std::size_t>(at - o.candidates.begin()) + 1;
     const std::size_t params = diagnosis::SpecFor(e, setup.model).params.size();
     if (f.values.size() != 1 || f.values[0].size() != params ||
@@ -140,12 +143,37 @@ Status ConcludeFits(const diagnosis::DiagnosisSetup& setup, diagnosis::Diagnosis
     AEROMU_ASSIGN_OR_RETURN(diagnosis::FitResult fit, ReadFit(f));
     fits.push_back(std::move(fit));
   }
+  // The chunks' fits in candidate order, as the whole job has them (cost-balanced chunks
+  // are not contiguous); not a candidate: last, for CheckFits to name.
+  auto index = [&](diagnosis::Effect e) {
+    return std::find(o.candidates.begin(), o.candidates.end(), e) - o.candidates.begin();
+  };
+  auto rank = [&](const diagnosis::FitResult& f) {
+    return f.hypothesis.effects.size() == 1 ? index(f.hypothesis.effects[0])
+                                            : static_cast<std::ptrdiff_t>(o.candidates.size());
+  };
+  std::stable_sort(fits.begin() + 1, fits.end(),
+                   [&](const diagnosis::FitResult& a, const diagnosis::FitResult& b) { return rank(a) < rank(b); });
   AEROMU_RETURN_IF_ERROR(CheckFits(setup, o, fits));
   AEROMU_ASSIGN_OR_RETURN(std::vector<diagnosis::FailedFit> failed, ReadFailedFits(doc, "failed"));
-  for (std::size_t i = 0; i < failed.size(); ++i)
-    if (!diagnosis::ParseEffect(failed[i].hypothesis).ok())
-      return InvalidArgument("diagnose: failed[" + std::to_string(i) + "].effects = \"" + failed[i].hypothesis +
-                             "\": not a candidate effect");
+  std::vector<std::ptrdiff_t> failed_at;
+  for (std::size_t i = 0; i < failed.size(); ++i) {
+    const StatusOr<diagnosis::Effect> e = diagnosis::ParseEffect(failed[i].hypothesis);
+    const std::string which = "diagnose: failed[" + std::to_string(i) + "].effects = \"" + failed[i].hypothesis + "\"";
+    if (!e.ok() || index(*e) == static_cast<std::ptrdiff_t>(o.candidates.size()))
+      return InvalidArgument(which + ": not a candidate of the request");
+    for (std::size_t k = 1; k < fits.size(); ++k)
+      if (fits[k].hypothesis.effects[0] == *e) return InvalidArgument(which + ": also fitted");
+    failed_at.push_back(index(*e));
+  }
+  {
+    std::vector<std::size_t> p(failed.size());
+    for (std::size_t i = 0; i < p.size(); ++i) p[i] = i;
+    std::stable_sort(p.begin(), p.end(), [&](std::size_t a, std::size_t b) { return failed_at[a] < failed_at[b]; });
+    std::vector<diagnosis::FailedFit> sorted;
+    for (std::size_t i : p) sorted.push_back(std::move(failed[i]));
+    failed = std::move(sorted);
+  }
   // The pair fit(s) and the four before/after figures on this job's helpers.
   o.parallel_for = TableParallelFor();
   AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisResult r, diagnosis::ConcludeDiagnosis(setup, std::move(fits), o, std::move(failed)));
@@ -209,21 +237,29 @@ StatusOr<std::unique_ptr<const PreparedJob>> PrepareDiagnose(const JobRequest& r
 
 std::size_t DiagnosePoints(const JobRequest& r) { return CandidateNames(r).size(); }
 
-// Chunks of the candidates; each fits `none` itself and returns its fits.
+// Chunks of the candidates of about equal fitting cost (diagnosis::RelativeFitCost: one
+// end-plate fit costs what six of the light candidates do); each fits `none` itself and
+// returns its fits.
 std::vector<JobRequest> SplitDiagnose(const JobRequest& r, int max_chunks) {
   const std::vector<std::string> names = CandidateNames(r);
   if (max_chunks <= 1 || names.size() < 2 || r.diagnosis.fits_only) return {r};
+  std::vector<double> cost;
+  for (const std::string& n : names) {
+    const StatusOr<diagnosis::Effect> e = diagnosis::ParseEffect(n);
+    cost.push_back(e.ok() ? diagnosis::RelativeFitCost(*e) : 1.0);  // a bad name is refused by its chunk
+  }
   std::vector<JobRequest> out;
-  for (const auto& [begin, end] : ChunkRanges(names.size(), static_cast<std::size_t>(max_chunks))) {
+  for (const std::vector<std::size_t>& group : CostBalancedChunks(cost, static_cast<std::size_t>(max_chunks))) {
     out.push_back(r);
-    out.back().diagnosis.candidates.assign(names.begin() + static_cast<std::ptrdiff_t>(begin),
-                                           names.begin() + static_cast<std::ptrdiff_t>(end));
+    out.back().diagnosis.candidates.clear();
+    for (std::size_t i : group) out.back().diagnosis.candidates.push_back(names[i]);
     out.back().diagnosis.fits_only = true;
   }
   return out;
 }
 
-// The fits in candidate order; every chunk must have fitted the same `none`.
+// The chunks' fits; every chunk must have fitted the same `none`. The conclusion puts
+// them in candidate order.
 Status MergeDiagnose(json& merged, json& part, std::size_t) {
   for (const json* d : {&merged, &part})
     if (!d->contains("none") || !d->contains("fits") || !(*d)["fits"].is_array())

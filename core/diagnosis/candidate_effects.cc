@@ -110,6 +110,20 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
   return s;
 }
 
+double RelativeFitCost(Effect e) {
+  switch (e) {
+    case Effect::kEndPlates: return 2.4;
+    case Effect::kAddedMass: return 2.2;
+    case Effect::kRootFlexibility: return 1.9;
+    case Effect::kFlapEffectiveness: return 1.1;
+    case Effect::kStructuralDamping: return 0.7;
+    case Effect::kWallBlockage: return 0.35;
+    case Effect::kActuator: return 0.3;
+    case Effect::kSensorDelay: return 0.25;
+  }
+  return 1.0;
+}
+
 Status ApplyEffect(Effect e, const std::vector<double>& v, aeroelastic::WingModel* m) {
   const EffectSpec spec = SpecFor(e, *m);
   if (v.size() != spec.params.size())

@@ -56,6 +56,12 @@ struct EffectSpec {
 /// springs with the root's EI/L and GJ/L; the damping has one value per mode).
 EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model);
 
+/// The CPU time of the effect's single fit relative to the `none` fit's setup, as
+/// measured on the benchmark's data set (BM_DiagnoseCandidate, docs/benchmarks.md):
+/// what the candidates' scheduling balances. A plate changes the lattice's geometry
+/// at every evaluation; mass and springs re-solve the modes.
+double RelativeFitCost(Effect e);
+
 /// Writes the effect's physical values (in SpecFor order) into `model`.
 Status ApplyEffect(Effect e, const std::vector<double>& values, aeroelastic::WingModel* model);
 

@@ -162,8 +162,14 @@ SingleFits FitSingles(const DiagnosisSetup& s, const FitResult& none, const Diag
   std::vector<Hypothesis> singles;
   for (std::size_t i = begin; i < end; ++i) singles.push_back(Hypothesis{{o.candidates[i]}});
   std::vector<StatusOr<FitResult>> fits(singles.size(), Status(StatusCode::kInternal, "not run"));
+  // The costliest first, so that the workers end together; results stay in candidate order.
+  std::vector<int> order(singles.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return RelativeFitCost(singles[a].effects[0]) > RelativeFitCost(singles[b].effects[0]);
+  });
   ForEach(o.parallel_for, static_cast<int>(singles.size()),
-          [&](int i) { fits[i] = FitHypothesis(*s.forward, singles[i], warm); });
+          [&](int k) { fits[order[k]] = FitHypothesis(*s.forward, singles[order[k]], warm); });
   SingleFits out;
   for (std::size_t i = 0; i < fits.size(); ++i) {
     if (fits[i].ok())

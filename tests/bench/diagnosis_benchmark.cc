@@ -87,6 +87,44 @@ void BM_Diagnose(benchmark::State& state) {
 BENCHMARK(BM_Diagnose)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
 
 
+// ---- what each stage costs: the setup with `none`, then each candidate alone ----
+
+diagnosis::DiagnosisOptions StageOptions() {
+  diagnosis::DiagnosisOptions o;
+  o.data.averages = 29;
+  o.data.holdout_speeds_m_s = {14.0};
+  o.forward.hann_window = false;
+  return o;
+}
+
+void BM_DiagnoseSetUpAndNone(benchmark::State& state) {
+  for (auto _ : state) {
+    auto s = diagnosis::SetUpDiagnosis(Kth(), Data(), StageOptions());
+    if (!s.ok()) return state.SkipWithError(s.status().message().c_str());
+    auto none = diagnosis::FitNone(*s, StageOptions());
+    if (!none.ok()) return state.SkipWithError(none.status().message().c_str());
+    benchmark::DoNotOptimize(none);
+  }
+}
+BENCHMARK(BM_DiagnoseSetUpAndNone)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
+
+// Arg: the candidate's index in diagnosis::AllEffects() (the label names it).
+void BM_DiagnoseCandidate(benchmark::State& state) {
+  const diagnosis::DiagnosisOptions o = StageOptions();
+  static const auto setup = diagnosis::SetUpDiagnosis(Kth(), Data(), o);
+  if (!setup.ok()) return state.SkipWithError(setup.status().message().c_str());
+  static const auto none = diagnosis::FitNone(*setup, o);
+  if (!none.ok()) return state.SkipWithError(none.status().message().c_str());
+  const auto i = static_cast<std::size_t>(state.range(0));
+  state.SetLabel(diagnosis::EffectName(o.candidates[i]));
+  for (auto _ : state) {
+    const diagnosis::SingleFits f = diagnosis::FitSingles(*setup, *none, o, i, i + 1);
+    if (f.fits.size() != 1) return state.SkipWithError("the fit failed");
+    state.counters["evaluations"] = f.fits[0].evaluations;
+  }
+}
+BENCHMARK(BM_DiagnoseCandidate)->DenseRange(0, 7)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
+
 // ---- the diagnose job: embedded, and split over 2 servers ----------------------
 
 jobs::JobRequest DiagnoseRequest() {

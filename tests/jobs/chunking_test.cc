@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -26,6 +28,34 @@ std::string RunAndMerge(const JobRequest& r, int chunks, aero::AeroTableCache* c
   const StatusOr<std::string> merged = MergeResults(r.kind, results);
   EXPECT_TRUE(merged.ok()) << merged.status();
   return merged.ok() ? *merged : std::string();
+}
+
+// Longest first onto the lightest group: every index once, each group ascending, the
+// heaviest group within 4/3 of the best split (Graham's LPT bound); here the best.
+TEST(Chunking, CostBalancedChunksSpreadTheCost) {
+  const std::vector<double> cost = {2.4, 1.1, 0.3, 0.25, 0.7, 2.2, 1.9, 0.35};  // the diagnosis candidates'
+  const auto g = CostBalancedChunks(cost, 2);
+  ASSERT_EQ(g.size(), 2u);
+  std::vector<int> seen(cost.size(), 0);
+  std::vector<double> load;
+  for (const auto& c : g) {
+    EXPECT_TRUE(std::is_sorted(c.begin(), c.end()));
+    load.push_back(0.0);
+    for (std::size_t i : c) {
+      ++seen[i];
+      load.back() += cost[i];
+    }
+  }
+  for (int n : seen) EXPECT_EQ(n, 1);
+  // Total 9.2: the best split is 4.6 / 4.6 ({2.4, 1.9, 0.3}); LPT gives 4.5 / 4.7.
+  EXPECT_NEAR(std::max(load[0], load[1]), 4.7, 1e-12);
+  EXPECT_LE(std::max(load[0], load[1]), 4.0 / 3.0 * 4.6);
+  EXPECT_EQ(g[0], (std::vector<std::size_t>{0, 1, 2, 4}));
+  EXPECT_EQ(g[1], (std::vector<std::size_t>{3, 5, 6, 7}));
+  // Fewer items than chunks: one each; no chunks asked: one group.
+  EXPECT_EQ(CostBalancedChunks({1.0, 2.0}, 5).size(), 2u);
+  EXPECT_EQ(CostBalancedChunks({1.0, 2.0}, 0).size(), 1u);
+  EXPECT_TRUE(CostBalancedChunks({}, 3).empty());
 }
 
 TEST(Chunking, SplitFrfMergesToTheWholeResultBitForBit) {

@@ -152,9 +152,11 @@ TEST(DiagnoseJob, TwoChunksMergedAndConcludedAreTheWholeJob) {
 
   // Fits that are not the request's candidates in order, or of another shape: refused.
   for (const auto& [spoil, expect] : std::vector<std::pair<std::function<void(json&)>, std::string>>{
-           {[](json& d) { std::swap(d["fits"][0], d["fits"][1]); }, "fits[1] = actuator: not a later candidate"},
+           {[](json& d) { d["fits"][1] = d["fits"][0]; }, "fits[1] = actuator: fitted twice"},
+           {[](json& d) { d["fits"][0]["effects"] = json::array({"wall_blockage"}); },
+            "fits[2] = wall_blockage: not a candidate of the request"},
            {[](json& d) { d["fits"][2]["values"] = json::array(); }, "fits[2] = structural_damping: not "},
-           {[](json& d) { d["fits"][0]["effects"] = json::array(); }, "fits[0]: not a single-candidate fit"},
+           {[](json& d) { d["fits"][0]["effects"] = json::array(); }, ": not a single-candidate fit"},
            {[](json& d) {
               d["none"]["prediction"]["re"].erase(0);
               d["none"]["prediction"]["im"].erase(0);
@@ -175,6 +177,36 @@ TEST(DiagnoseJob, TwoChunksMergedAndConcludedAreTheWholeJob) {
   ASSERT_TRUE(odd.ok()) << odd.status();
   StatusOr<json> bad = MergeResultDocuments(JobKind::kDiagnose, {docs[0], *odd});
   EXPECT_EQ(bad.status().code(), StatusCode::kFailedPrecondition) << bad.status();
+}
+
+// Chunks balanced by the candidates' fitting cost are not contiguous in the request's
+// order (here: the damping alone, the servo with the latency); merged in any chunk
+// order and concluded, they are the direct diagnosis with that candidate order.
+TEST(DiagnoseJob, CostBalancedChunksInAnyOrderAreTheWholeJob) {
+  JobRequest req = testing::SmallDiagnosisRequest();
+  req.diagnosis.candidates = {"actuator", "structural_damping", "sensor_delay"};
+  diagnosis::DiagnosisOptions o = testing::SmallDiagnosisOptions();
+  o.candidates = {diagnosis::Effect::kActuator, diagnosis::Effect::kStructuralDamping, diagnosis::Effect::kSensorDelay};
+  auto direct = diagnosis::Diagnose(testing::KthModel(), testing::SmallDiagnosisRows(), o, "data");
+  ASSERT_TRUE(direct.ok()) << direct.status();
+  const std::vector<JobRequest> parts = SplitJob(req, 2);
+  ASSERT_EQ(parts.size(), 2u);
+  EXPECT_EQ(parts[0].diagnosis.candidates, (std::vector<std::string>{"actuator", "sensor_delay"}));
+  EXPECT_EQ(parts[1].diagnosis.candidates, (std::vector<std::string>{"structural_damping"}));
+  std::vector<json> docs;
+  for (const JobRequest& p : parts) {
+    StatusOr<json> d = RunJobDocument(p, nullptr);
+    ASSERT_TRUE(d.ok()) << d.status();
+    docs.push_back(json::parse(d->dump()));
+  }
+  for (bool reversed : {false, true}) {
+    std::vector<json> in = docs;
+    if (reversed) std::swap(in[0], in[1]);
+    StatusOr<json> merged = MergeResultDocuments(JobKind::kDiagnose, in);
+    ASSERT_TRUE(merged.ok()) << merged.status();
+    ASSERT_TRUE(ConcludeMerged(req, &*merged).ok());
+    EXPECT_EQ(Printed(*merged), DiagnosisJson(*direct).dump()) << "reversed " << reversed;
+  }
 }
 
 // A candidate whose fit failed on its server travels in the chunk's "failed" list
