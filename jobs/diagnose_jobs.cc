@@ -97,7 +97,7 @@ StatusOr<diagnosis::DiagnosisSetup> SetUp(const JobRequest& r, const diagnosis::
 
 // Fits from documents (a server's, maybe another build's) are what the
 // conclusion indexes blindly: `none` first, then single candidates of the
-// request in its order (SortFits), each once, values and intervals per the
+// request in its order (ConcludeFits sorts them), each once, values and intervals per the
 // effect's parameters, a prediction at every data point.
 Status CheckFits(const diagnosis::DiagnosisSetup& setup, const diagnosis::DiagnosisOptions& o,
                  const std::vector<diagnosis::FitResult>& fits) {
@@ -156,7 +156,6 @@ Status ConcludeFits(const diagnosis::DiagnosisSetup& setup, diagnosis::Diagnosis
                    [&](const diagnosis::FitResult& a, const diagnosis::FitResult& b) { return rank(a) < rank(b); });
   AEROMU_RETURN_IF_ERROR(CheckFits(setup, o, fits));
   AEROMU_ASSIGN_OR_RETURN(std::vector<diagnosis::FailedFit> failed, ReadFailedFits(doc, "failed"));
-  std::vector<std::ptrdiff_t> failed_at;
   for (std::size_t i = 0; i < failed.size(); ++i) {
     const StatusOr<diagnosis::Effect> e = diagnosis::ParseEffect(failed[i].hypothesis);
     const std::string which = "diagnose: failed[" + std::to_string(i) + "].effects = \"" + failed[i].hypothesis + "\"";
@@ -164,19 +163,16 @@ Status ConcludeFits(const diagnosis::DiagnosisSetup& setup, diagnosis::Diagnosis
       return InvalidArgument(which + ": not a candidate of the request");
     for (std::size_t k = 1; k < fits.size(); ++k)
       if (fits[k].hypothesis.effects[0] == *e) return InvalidArgument(which + ": also fitted");
-    failed_at.push_back(index(*e));
+    for (std::size_t k = 0; k < i; ++k)
+      if (failed[k].hypothesis == failed[i].hypothesis) return InvalidArgument(which + ": listed twice");
   }
-  {
-    std::vector<std::size_t> p(failed.size());
-    for (std::size_t i = 0; i < p.size(); ++i) p[i] = i;
-    std::stable_sort(p.begin(), p.end(), [&](std::size_t a, std::size_t b) { return failed_at[a] < failed_at[b]; });
-    std::vector<diagnosis::FailedFit> sorted;
-    for (std::size_t i : p) sorted.push_back(std::move(failed[i]));
-    failed = std::move(sorted);
-  }
+  std::stable_sort(failed.begin(), failed.end(), [&](const diagnosis::FailedFit& a, const diagnosis::FailedFit& b) {
+    return index(*diagnosis::ParseEffect(a.hypothesis)) < index(*diagnosis::ParseEffect(b.hypothesis));
+  });
   // The pair fit(s) and the four before/after figures on this job's helpers.
   o.parallel_for = TableParallelFor();
-  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisResult r, diagnosis::ConcludeDiagnosis(setup, std::move(fits), o, std::move(failed)));
+  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisResult r,
+                          diagnosis::ConcludeDiagnosis(setup, std::move(fits), o, std::move(failed)));
   json out = DiagnosisDocument(r);
   if (doc.contains("provenance")) out["provenance"] = std::move(doc["provenance"]);
   doc = std::move(out);

@@ -93,7 +93,8 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
     case Effect::kRootFlexibility: {
       // In units of the root section's own stiffness over the span (k L / EI = 1 is a
       // spring as compliant as the whole beam): from half that to a clamp (3e4), the
-      // scan up to 1e3, where the lowest frequencies are within 0.1 % of clamped.
+      // scan up to 1e3, where the spring adds 4 EI/(k L) = 0.4 % to the static tip
+      // deflection and the lowest frequency is within 0.2 % of clamped.
       const double kb = RootStiffnessScale(model, &structure::Station::EI);
       const double kt = RootStiffnessScale(model, &structure::Station::GJ);
       s.params = {{"root_bending_stiffness", 0.5 * kb, 3e4 * kb, 100.0 * kb, true, 3e4 * kb, 1e3 * kb},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <list>
 
 #include <ceres/ceres.h>
 
@@ -95,22 +96,30 @@ class HypothesisProblem {
   }
   bool ZeroMean() const { return o_.aero_correction_zero_mean && layout_.correction_rows > 1; }
 
-  // The system for the effect part of x, rebuilt only when that part changes.
+  // The system for the effect part of x, rebuilt only for effect values not among the
+  // last few: a finite-difference Jacobian visits x and x + h_k for every effect
+  // parameter, and the solver comes back to x (on c010 of the development suite an
+  // end-plate fit rebuilt 90 times for 51 distinct heights with one system kept).
   StatusOr<const aeroelastic::AeroelasticSystem*> System(const double* x) const {
     std::vector<double> key(x, x + layout_.n_effect);
-    if (!cached_ || key != cache_key_) {
-      AEROMU_ASSIGN_OR_RETURN(aeroelastic::AeroelasticSystem s, fm_.SystemWith(h_, Values(x)));
-      cache_ = std::move(s);
-      cache_key_ = key;
-      cached_ = true;
-      if (!fm_.KeepsAerodynamics(h_)) {
-        AEROMU_ASSIGN_OR_RETURN(samples_, fm_.Sample(cache_, std::vector<bool>(fm_.data().num_speeds(), true)));
+    for (auto it = built_.begin(); it != built_.end(); ++it)
+      if (it->key == key) {
+        built_.splice(built_.begin(), built_, it);
+        return &built_.front().system;
       }
+    Built b;
+    AEROMU_ASSIGN_OR_RETURN(b.system, fm_.SystemWith(h_, Values(x)));
+    if (!fm_.KeepsAerodynamics(h_)) {
+      AEROMU_ASSIGN_OR_RETURN(b.samples, fm_.Sample(b.system, std::vector<bool>(fm_.data().num_speeds(), true)));
     }
-    return &cache_;
+    b.key = std::move(key);
+    built_.push_front(std::move(b));
+    if (built_.size() > static_cast<std::size_t>(layout_.n_effect) + 2) built_.pop_back();
+    return &built_.front().system;
   }
+  // The samples of the system System() returned last.
   const AeroSamples* Samples() const {
-    return fm_.KeepsAerodynamics(h_) ? &fm_.fit_nominal_samples() : &samples_;
+    return fm_.KeepsAerodynamics(h_) ? &fm_.fit_nominal_samples() : &built_.front().samples;
   }
 
   // Residuals: sqrt(2) Re/Im(g_d - g_m)/sigma_eff per training point, so that
@@ -222,10 +231,12 @@ class HypothesisProblem {
   std::vector<bool> train_, hold_;
   std::vector<int> train_points_, hold_points_;
   mutable std::vector<std::complex<double>> pred_;
-  mutable aeroelastic::AeroelasticSystem cache_;
-  mutable std::vector<double> cache_key_;
-  mutable bool cached_ = false;
-  mutable AeroSamples samples_;
+  struct Built {
+    std::vector<double> key;  // the effect part of x
+    aeroelastic::AeroelasticSystem system;
+    AeroSamples samples;  // when the effect changes the aerodynamics
+  };
+  mutable std::list<Built> built_;  // most recent first
   mutable int evaluations_ = 0;
   bool on_terms_ = false;
 };
