@@ -31,7 +31,7 @@ std::string RunAndMerge(const JobRequest& r, int chunks, aero::AeroTableCache* c
 }
 
 // Longest first onto the lightest group: every index once, each group ascending, the
-// heaviest group within 4/3 of the best split (Graham's LPT bound); here the best.
+// heaviest group within 4/3 of the best split (Graham's LPT bound).
 TEST(Chunking, CostBalancedChunksSpreadTheCost) {
   const std::vector<double> cost = {2.4, 1.1, 0.3, 0.25, 0.7, 2.2, 1.9, 0.35};  // candidates' costs, once
   const auto g = CostBalancedChunks(cost, 2);

@@ -190,8 +190,8 @@ TEST(Diagnose, RecoversACompliantRootOnTheLattice) {
 
 // A root far softer than the beam (k L / EI = 5.6 and 3.3): the torsion mode falls
 // below the second bending mode and the cost is multimodal in the torsion spring. The
-// start's grid over both springs must find the basin (without it: the diagonal scan's
-// fit ends on the torsion spring's lower bound, chi2/n ~ 200, as on s77/c047). The
+// start's grid over both springs must find the basin (without it, from the diagonal
+// scan: intervals [.., 143] and [.., 42] N m/rad, held-out chi2 2500; s77/c047 alike). The
 // updated model's flutter point is then the truth model's (same p-k solver, speeds
 // 0.25 m/s apart: to 1 %).
 TEST(Diagnose, RecoversAVerySoftRootOnTheLattice) {
