@@ -313,6 +313,12 @@ FlutterCrossing RefineCrossing(const AeroelasticSystem& system, const PkOptions&
 
 }  // namespace
 
+const FlutterCrossing* FirstFlutterOnset(const PkResult& r) {
+  for (const FlutterCrossing& c : r.crossings)
+    if (c.kind == CrossingKind::kOnset && !c.divergence) return &c;
+  return nullptr;
+}
+
 const char* CrossingKindName(CrossingKind kind) {
   return kind == CrossingKind::kOnset ? "onset" : "offset";
 }

@@ -99,6 +99,10 @@ struct PkResult {
   double start_speed_m_s = 0.0;  ///< u_s, where the branches left the in-vacuum poles.
 };
 
+/// The flutter point: the lowest-speed onset that is not a static divergence, or
+/// nullptr when the range has none.
+const FlutterCrossing* FirstFlutterOnset(const PkResult& result);
+
 /// Tracks all M branches and reports them at `speeds_m_s` (ascending, > 0).
 /// kNumericalIssue if two branches end on one root that no re-seed separates.
 StatusOr<PkResult> SolvePk(const AeroelasticSystem& system,

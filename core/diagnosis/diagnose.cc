@@ -57,13 +57,11 @@ FlutterPoint Flutter(const aeroelastic::AeroelasticSystem& s, const std::vector<
   FlutterPoint fp;
   auto pk = aeroelastic::SolvePk(s, speeds);
   if (!pk.ok()) return fp;
-  for (const auto& c : pk->crossings)
-    if (c.kind == aeroelastic::CrossingKind::kOnset && !c.divergence) {
-      fp.found = true;
-      fp.speed_m_s = c.speed_m_s;
-      fp.frequency_hz = c.frequency_hz;
-      return fp;
-    }
+  if (const aeroelastic::FlutterCrossing* c = aeroelastic::FirstFlutterOnset(*pk)) {
+    fp.found = true;
+    fp.speed_m_s = c->speed_m_s;
+    fp.frequency_hz = c->frequency_hz;
+  }
   return fp;
 }
 

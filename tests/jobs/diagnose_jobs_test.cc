@@ -51,6 +51,18 @@ std::string Printed(const json& doc) {
   return j.dump();
 }
 
+// Each chunk run alone, its document parsed back from text, as a server sends it.
+std::vector<json> RunChunks(const std::vector<JobRequest>& parts) {
+  std::vector<json> docs;
+  for (const JobRequest& p : parts) {
+    StatusOr<json> d = RunJobDocument(p, nullptr);
+    EXPECT_TRUE(d.ok()) << d.status();
+    if (!d.ok()) return {};
+    docs.push_back(json::parse(d->dump()));
+  }
+  return docs;
+}
+
 TEST(DiagnoseJob, WholeJobIsTheDirectDiagnosisByteForByte) {
   ASSERT_FALSE(Direct().effects.empty());
   EXPECT_EQ(Direct().effects[0], "sensor_delay");  // the case exercises the written model
@@ -132,14 +144,10 @@ TEST(DiagnoseJob, TwoChunksMergedAndConcludedAreTheWholeJob) {
   ASSERT_EQ(parts.size(), 2u);
   EXPECT_EQ(parts[0].diagnosis.candidates, (std::vector<std::string>{"actuator", "sensor_delay"}));
   EXPECT_EQ(parts[1].diagnosis.candidates, (std::vector<std::string>{"structural_damping"}));
-  std::vector<json> docs;
-  for (const JobRequest& p : parts) {
-    EXPECT_TRUE(p.diagnosis.fits_only);
-    StatusOr<json> d = RunJobDocument(p, nullptr);
-    ASSERT_TRUE(d.ok()) << d.status();
-    EXPECT_TRUE(d->contains("fits"));  // not concluded: the client does it
-    docs.push_back(json::parse(d->dump()));  // as text, as a server sends it
-  }
+  for (const JobRequest& p : parts) EXPECT_TRUE(p.diagnosis.fits_only);
+  std::vector<json> docs = RunChunks(parts);
+  ASSERT_EQ(docs.size(), parts.size());
+  for (const json& d : docs) EXPECT_TRUE(d.contains("fits"));  // not concluded: the client does it
   StatusOr<json> merged = MergeResultDocuments(JobKind::kDiagnose, docs);
   ASSERT_TRUE(merged.ok()) << merged.status();
   EXPECT_EQ((*merged)["fits"].size(), 3u);
@@ -193,12 +201,8 @@ TEST(DiagnoseJob, CostBalancedChunksInAnyOrderAreTheWholeJob) {
   ASSERT_EQ(parts.size(), 2u);
   EXPECT_EQ(parts[0].diagnosis.candidates, (std::vector<std::string>{"actuator", "sensor_delay"}));
   EXPECT_EQ(parts[1].diagnosis.candidates, (std::vector<std::string>{"structural_damping"}));
-  std::vector<json> docs;
-  for (const JobRequest& p : parts) {
-    StatusOr<json> d = RunJobDocument(p, nullptr);
-    ASSERT_TRUE(d.ok()) << d.status();
-    docs.push_back(json::parse(d->dump()));
-  }
+  std::vector<json> docs = RunChunks(parts);
+  ASSERT_EQ(docs.size(), parts.size());
   for (bool reversed : {false, true}) {
     std::vector<json> in = docs;
     if (reversed) std::swap(in[0], in[1]);
@@ -214,13 +218,11 @@ TEST(DiagnoseJob, CostBalancedChunksInAnyOrderAreTheWholeJob) {
 // "failed_fits"; the rest is the direct conclusion without that fit.
 TEST(DiagnoseJob, AFailedFitTravelsWithItsChunkAndIsReported) {
   const JobRequest req = testing::SmallDiagnosisRequest();
-  std::vector<json> docs;
-  for (const JobRequest& p : SplitJob(req, 2)) {
-    StatusOr<json> d = RunJobDocument(p, nullptr);
-    ASSERT_TRUE(d.ok()) << d.status();
-    ASSERT_TRUE(d->contains("failed"));
-    EXPECT_TRUE((*d)["failed"].empty());
-    docs.push_back(json::parse(d->dump()));
+  std::vector<json> docs = RunChunks(SplitJob(req, 2));
+  ASSERT_EQ(docs.size(), 2u);
+  for (const json& d : docs) {
+    ASSERT_TRUE(d.contains("failed"));
+    EXPECT_TRUE(d["failed"].empty());
   }
   const std::string why = "hypothesis structural_damping: the model fails at the starting values";
   ASSERT_EQ(docs[1]["fits"].size(), 1u);  // structural_damping

@@ -28,12 +28,6 @@ std::vector<double> Range(double a, double b, double step) {
   return v;
 }
 
-const FlutterCrossing* FirstOnset(const PkResult& r) {
-  for (const FlutterCrossing& c : r.crossings)
-    if (c.kind == CrossingKind::kOnset && !c.divergence) return &c;
-  return nullptr;
-}
-
 // A system as a job would build it for a sweep starting at `start` m/s.
 using SystemFor = std::function<AeroelasticSystem(double start)>;
 
@@ -70,7 +64,7 @@ void ExpectStartAndStepIndependent(const Case& c) {
   const AeroelasticSystem base = c.system(0.5 * c.u_guess);
   auto coarse = SolvePk(base, Range(0.5 * c.u_guess, 1.5 * c.u_guess, 0.01 * c.u_guess));
   ASSERT_TRUE(coarse.ok()) << coarse.status();
-  const FlutterCrossing* seed = FirstOnset(*coarse);
+  const FlutterCrossing* seed = FirstFlutterOnset(*coarse);
   ASSERT_NE(seed, nullptr) << c.name;
   auto ref = SolveFlutterDeterminant(base, seed->speed_m_s, 2.0 * std::numbers::pi * seed->frequency_hz);
   ASSERT_TRUE(ref.ok()) << ref.status();
@@ -83,7 +77,7 @@ void ExpectStartAndStepIndependent(const Case& c) {
       const AeroelasticSystem sys = c.system(start);
       auto r = SolvePk(sys, Range(start, 1.15 * u_F, step));
       ASSERT_TRUE(r.ok()) << c.name << " start " << start << " step " << step << ": " << r.status();
-      const FlutterCrossing* onset = FirstOnset(*r);
+      const FlutterCrossing* onset = FirstFlutterOnset(*r);
       ASSERT_NE(onset, nullptr) << c.name << " start " << start << " step " << step << ": no onset";
       EXPECT_NEAR(onset->speed_m_s, u_F, 1e-3 * u_F) << c.name << " start " << start << " step " << step;
       EXPECT_NEAR(onset->frequency_hz, f_F, 1e-3 * f_F) << c.name << " start " << start << " step " << step;
@@ -127,7 +121,7 @@ TEST(PkStartIndependence, KthSweepFromTenMetresPerSecond) {
   const AeroelasticSystem sys = Wing("kth-labwing.toml", aero::Theory::kLiftingLine)(10.0);
   auto r = SolvePk(sys, Range(10.0, 20.0, 1.0));
   ASSERT_TRUE(r.ok()) << r.status();
-  const FlutterCrossing* onset = FirstOnset(*r);
+  const FlutterCrossing* onset = FirstFlutterOnset(*r);
   ASSERT_NE(onset, nullptr);
   EXPECT_NEAR(onset->speed_m_s, 17.53, 0.01);  // the 5:30 sweep's onset (README, docs/robust.md)
   // Every branch on its own root at every requested speed.

@@ -161,6 +161,22 @@ TEST(Diagnose, RecoversATunnelBlockageThatTheCorrectionCannotAbsorb) {
   EXPECT_DOUBLE_EQ(r->updated_model.aero.blockage, c->values[0]);
 }
 
+// `root_flexibility` selected, the truth's two springs inside their 95 % intervals,
+// and the updated model within the noise on the held-out speed.
+void ExpectRootRecovered(const DiagnosisResult& r, const aeroelastic::WingModel& truth) {
+  ASSERT_FALSE(r.effects.empty());
+  EXPECT_EQ(r.effects[0], "root_flexibility");
+  const CandidateResult* c = FindCandidate(r, "root_flexibility");
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->intervals.size(), 2u);
+  for (int k : {0, 1}) {
+    const double t = k == 0 ? *truth.structure.root_bending_stiffness : *truth.structure.root_torsion_stiffness;
+    EXPECT_LE(c->intervals[k].first, t) << c->param_names[k];
+    EXPECT_GE(c->intervals[k].second, t) << c->param_names[k];
+  }
+  EXPECT_LT(r.held_out_chi2.after, 1.3);
+}
+
 // A compliant root on the lattice: the `none` fit's per-mode correction (made for the
 // nominal modes) absorbs part of the compliance, and from that warm start the fit stayed
 // in its basin (chi2_eff 300 on a tunnel case); effects that move the modes also start
@@ -175,17 +191,7 @@ TEST(Diagnose, RecoversACompliantRootOnTheLattice) {
   o.candidates = {Effect::kRootFlexibility, Effect::kStructuralDamping, Effect::kSensorDelay};
   auto r = Diagnose(Kth(), Synthetic(truth, 0.95, 29, 23), o);
   ASSERT_TRUE(r.ok()) << r.status().message();
-  ASSERT_FALSE(r->effects.empty());
-  EXPECT_EQ(r->effects[0], "root_flexibility");
-  const CandidateResult* c = FindCandidate(*r, "root_flexibility");
-  ASSERT_NE(c, nullptr);
-  ASSERT_EQ(c->intervals.size(), 2u);
-  for (int k : {0, 1}) {
-    const double t = k == 0 ? 400.0 : 150.0;
-    EXPECT_LE(c->intervals[k].first, t) << c->param_names[k];
-    EXPECT_GE(c->intervals[k].second, t) << c->param_names[k];
-  }
-  EXPECT_LT(r->held_out_chi2.after, 1.3);
+  ExpectRootRecovered(*r, truth);
 }
 
 // A root far softer than the beam (k L / EI = 5.6 and 3.3): the torsion mode falls
@@ -206,28 +212,14 @@ TEST(Diagnose, RecoversAVerySoftRootOnTheLattice) {
   for (double u = 8.0; u <= 22.0 + 1e-9; u += 0.25) o.flutter_speeds_m_s.push_back(u);
   auto r = Diagnose(Kth(), Synthetic(truth, 0.95, 29, 31), o);
   ASSERT_TRUE(r.ok()) << r.status().message();
-  ASSERT_FALSE(r->effects.empty());
-  EXPECT_EQ(r->effects[0], "root_flexibility");
-  const CandidateResult* c = FindCandidate(*r, "root_flexibility");
-  ASSERT_NE(c, nullptr);
-  ASSERT_EQ(c->intervals.size(), 2u);
-  for (int k : {0, 1}) {
-    const double t = k == 0 ? 170.0 : 70.0;
-    EXPECT_LE(c->intervals[k].first, t) << c->param_names[k];
-    EXPECT_GE(c->intervals[k].second, t) << c->param_names[k];
-  }
-  EXPECT_LT(r->held_out_chi2.after, 1.3);
+  ExpectRootRecovered(*r, truth);
   auto ws = aeroelastic::BuildWingSystem(truth, "", nullptr, {});
   ASSERT_TRUE(ws.ok());
   auto pk = aeroelastic::SolvePk(ws->system, o.flutter_speeds_m_s);
   ASSERT_TRUE(pk.ok());
-  double v_truth = 0.0;
-  for (const auto& x : pk->crossings)
-    if (x.kind == aeroelastic::CrossingKind::kOnset && !x.divergence) {
-      v_truth = x.speed_m_s;
-      break;
-    }
-  ASSERT_GT(v_truth, 0.0);
+  const aeroelastic::FlutterCrossing* onset = aeroelastic::FirstFlutterOnset(*pk);
+  ASSERT_NE(onset, nullptr);
+  const double v_truth = onset->speed_m_s;
   ASSERT_TRUE(r->flutter_after.found);
   EXPECT_NEAR(r->flutter_after.speed_m_s, v_truth, 0.01 * v_truth);
   EXPECT_LT(std::abs(r->flutter_after.speed_m_s - v_truth), std::abs(r->flutter_before.speed_m_s - v_truth));

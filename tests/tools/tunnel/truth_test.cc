@@ -113,9 +113,7 @@ TEST(TruthFlutter, AgreesWithCorePk) {
   for (double u = 4.0; u <= 30.0; u += 0.5) speeds.push_back(u);
   auto core = aeroelastic::SolvePk(ws->system, speeds);
   ASSERT_TRUE(core.ok()) << core.status();
-  const aeroelastic::FlutterCrossing* first = nullptr;
-  for (const auto& c : core->crossings)
-    if (c.kind == aeroelastic::CrossingKind::kOnset && !c.divergence && !first) first = &c;
+  const aeroelastic::FlutterCrossing* first = aeroelastic::FirstFlutterOnset(*core);
   ASSERT_NE(first, nullptr);
   const aeroelastic::AeroelasticSystem& s = ws->system;
   PkProblem P;
