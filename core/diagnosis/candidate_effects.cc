@@ -57,9 +57,14 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
   EffectSpec s{e, {}, false, ""};
   switch (e) {
     case Effect::kEndPlates:
-      s.params = {{"height_m", 0.01 * c, 2.0 * c, 0.3 * c, true, 0.01 * c}};
+      // A real plate has mass: areal density x height x tip chord at the tip's mid-chord,
+      // from massless (the null) to 3 mm of aluminium, 8 kg/m^2.
+      s.params = {{"height_m", 0.01 * c, 2.0 * c, 0.3 * c, true, 0.01 * c},
+                  {"areal_density_kg_m2", 0.0, 8.0, 0.5, false, 0.0}};
       s.rebuilds = true;
-      s.signature = "a q-scaled change that collapses in reduced frequency, largest at the tip sensors";
+      s.signature =
+          "a q-scaled change that collapses in reduced frequency, largest at the tip sensors, and the plate's "
+          "mass at the tip";
       break;
     case Effect::kFlapEffectiveness:
       s.params = {{"effectiveness", 0.3, 1.3, 0.85, false, 1.0}, {"effectiveness_lag", 0.0, 3.0, 0.2, false, 0.0}};
@@ -125,13 +130,27 @@ double RelativeFitCost(Effect e) {
   return 1.0;
 }
 
+bool FrfTwins(Effect a, Effect b) {
+  auto delay = [](Effect e) { return e == Effect::kActuator || e == Effect::kSensorDelay; };
+  return a != b && delay(a) && delay(b);
+}
+
 Status ApplyEffect(Effect e, const std::vector<double>& v, aeroelastic::WingModel* m) {
   const EffectSpec spec = SpecFor(e, *m);
   if (v.size() != spec.params.size())
     return InvalidArgument(std::string("effect ") + EffectName(e) + ": " + std::to_string(v.size()) +
                            " values for " + std::to_string(spec.params.size()) + " parameters");
   switch (e) {
-    case Effect::kEndPlates: m->aero.end_plate_height_m = v[0]; break;
+    case Effect::kEndPlates: {
+      m->aero.end_plate_height_m = v[0];
+      if (v[1] > 0.0) {
+        // The plate stands in the tip's x-z plane: its pitch inertia is m (c^2 + h^2) / 12.
+        const double L = m->structure.semispan, c_tip = m->structure.SectionAt(L).chord;
+        const double mass = v[1] * v[0] * c_tip;
+        m->structure.point_masses.push_back({L, 0.5 * c_tip, mass, mass * (c_tip * c_tip + v[0] * v[0]) / 12.0});
+      }
+      break;
+    }
     case Effect::kFlapEffectiveness:
       if (!m->structure.flap) return InvalidArgument("effect flap_effectiveness: the model has no [flap]");
       m->structure.flap->effectiveness = v[0];

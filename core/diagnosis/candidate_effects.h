@@ -62,6 +62,12 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model);
 /// at every evaluation; mass and springs re-solve the modes.
 double RelativeFitCost(Effect e);
 
+/// Effects whose FRF signatures contain each other's, so that their pair cannot be
+/// identified from flap-to-sensor FRFs: a delay common to every output is the servo's
+/// own delay (e^{-i w tau} on every FRF, input or output side). Pairing the best single
+/// with its twin only splits one delay in two, so the pair's partner skips it.
+bool FrfTwins(Effect a, Effect b);
+
 /// Writes the effect's physical values (in SpecFor order) into `model`.
 Status ApplyEffect(Effect e, const std::vector<double>& values, aeroelastic::WingModel* model);
 

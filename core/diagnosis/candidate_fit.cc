@@ -328,6 +328,22 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
         for (const ParamSpec& p : s.params) xn[k++] = p.log ? std::log(p.null_value) : p.null_value;
       cost_at(Clamp(xn, lo, hi));
     }
+    // A pair also starts from each of its effects alone (the other at its null), so that
+    // it never starts worse than its better single: the other single's values may have
+    // absorbed the first's effect (s78/c038: a servo at chi2_eff 23, the root springs'
+    // single at 339, their pair from both singles' values ended at 194).
+    if (L.specs.size() > 1) {
+      for (std::size_t e = 0; e < L.specs.size(); ++e) {
+        std::vector<double> xe = from0;
+        int k = 0;
+        for (std::size_t f = 0; f < L.specs.size(); ++f)
+          for (const ParamSpec& p : L.specs[f].params) {
+            if (f != e) xe[k] = p.log ? std::log(p.null_value) : p.null_value;
+            ++k;
+          }
+        cost_at(Clamp(xe, lo, hi));
+      }
+    }
     if (!o.start.empty()) return best;
     int k = 0;
     for (const EffectSpec& s : L.specs) {

@@ -204,18 +204,25 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     return std::log(std::max((f.chi2_train + f.chi2_holdout) / n_all, o.chi2_floor)) + f.n_params * o.param_penalty +
            Threshold(o, f.hypothesis);
   };
-  // Pairs of the best single with the runners-up, started from the singles' values.
+  // Pairs of the best single with the runners-up that are not its FRF twin, started
+  // from the singles' values.
   {
     std::vector<int> order;
     for (int i = 1; i < static_cast<int>(done.size()); ++i) order.push_back(i);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return score(done[a]) < score(done[b]); });
     std::vector<std::pair<int, int>> pairs;
-    for (int k = 1; k <= o.pair_partners && k < static_cast<int>(order.size()); ++k) pairs.push_back({order[0], order[k]});
+    for (std::size_t k = 1; k < order.size() && static_cast<int>(pairs.size()) < o.pair_partners; ++k)
+      if (!FrfTwins(done[order[0]].hypothesis.effects[0], done[order[k]].hypothesis.effects[0]))
+        pairs.push_back({order[0], order[k]});
     std::vector<StatusOr<FitResult>> pf(pairs.size(), Status(StatusCode::kInternal, "not run"));
     ForEach(o.parallel_for, static_cast<int>(pairs.size()), [&](int i) {
       const FitResult& a = done[pairs[i].first];
       const FitResult& b = done[pairs[i].second];
+      // From the better single's nuisance: with the partner at its null that start is
+      // the single's own optimum, so the pair never starts worse (FitHypothesis).
       FitOptions fo = warm;
+      fo.start_omega_factors = a.omega_factors;
+      fo.start_correction = a.aero_correction;
       fo.start = {a.values[0], b.values[0]};
       pf[i] = FitHypothesis(fm, Hypothesis{{a.hypothesis.effects[0], b.hypothesis.effects[0]}}, fo);
     });

@@ -43,7 +43,7 @@ struct DiagnosisOptions {
   ForwardOptions forward;
   FitOptions fit;
   std::vector<Effect> candidates = AllEffects();
-  int pair_partners = 1;              ///< The best single is paired with this many runners-up.
+  int pair_partners = 1;              ///< The best single is paired with this many runners-up (not its FrfTwins).
   // Frozen from the development suite (virtual tunnel, seed 77, 70 cases, diagnosed on the
   // doublet lattice; never the sealed seed 2026), docs/diagnosis.md "Calibration".
   double effect_threshold = 0.01;     ///< delta_0, for every effect ...

@@ -11,6 +11,7 @@
 #include "core/aeroelastic/frequency_response.h"
 #include "core/aeroelastic/pk_method.h"
 #include "core/aeroelastic/wing_system.h"
+#include "core/diagnosis/candidate_fit.h"
 #include "core/diagnosis/diagnose.h"
 #include "core/io/model_file.h"
 #include "tests/common/kth_model.h"
@@ -95,6 +96,24 @@ TEST(Diagnose, RecoversASensorDelayWithinItsInterval) {
   EXPECT_GT(r->held_out_chi2.before, 50.0);
   EXPECT_LT(r->held_out_chi2.after, 1.3);
   EXPECT_NEAR(r->updated_model.structure.sensors[0].delay_s, c->values[0], 1e-15);
+  // Its runner-up is the servo, its FRF twin (a pure delay is a servo's delay); the
+  // pair is fitted with the next effect instead, since splitting one delay in two
+  // cannot be identified (FrfTwins).
+  std::vector<std::string> singles;
+  int pairs = 0;
+  for (const auto& h : r->hypotheses) {
+    if (h.name.find('+') == std::string::npos) {
+      if (h.name != "none") singles.push_back(h.name);
+      continue;
+    }
+    ++pairs;
+    EXPECT_EQ(h.name.rfind("sensor_delay+", 0), 0u) << h.name;
+    EXPECT_EQ(h.name.find("actuator"), std::string::npos) << h.name;
+  }
+  EXPECT_EQ(pairs, 1);
+  ASSERT_GE(singles.size(), 2u);
+  EXPECT_EQ(singles[0], "sensor_delay");
+  EXPECT_EQ(singles[1], "actuator");
 }
 
 // A latency spread over D within the record (clock drift, exposure) is a pure
@@ -120,6 +139,33 @@ TEST(Diagnose, RecoversALatencyAndItsSpread) {
   }
   EXPECT_LT(r->held_out_chi2.after, 1.3);
   EXPECT_EQ(r->updated_model.structure.sensors[2].delay_spread_s, c->values[1]);
+}
+
+// A pair contains each of its singles (the other effect at its null): started from the
+// singles' values, one of which has absorbed the other's effect (here root springs at
+// their softest bound on latency data), it still ends no worse than the right single
+// (s78/c038: the pair from both singles' values ended at chi2_eff 194 against the
+// servo's 23).
+TEST(Diagnose, APairEndsNoWorseThanItsBetterSingle) {
+  aeroelastic::WingModel truth = Kth();
+  for (auto& s : truth.structure.sensors) s.delay_s = 0.012;
+  const DiagnosisOptions o = Options();
+  auto setup = SetUpDiagnosis(Kth(), Synthetic(truth, 0.95, 29, 11), o);
+  ASSERT_TRUE(setup.ok()) << setup.status().message();
+  auto none = FitNone(*setup, o);
+  ASSERT_TRUE(none.ok()) << none.status().message();
+  FitOptions fo = o.fit;
+  fo.start_omega_factors = none->omega_factors;
+  fo.start_correction = none->aero_correction;
+  auto single = FitHypothesis(*setup->forward, Hypothesis{{Effect::kSensorDelay}}, fo);
+  ASSERT_TRUE(single.ok()) << single.status().message();
+  const EffectSpec root = SpecFor(Effect::kRootFlexibility, Kth());
+  fo.start_omega_factors = single->omega_factors;  // as ConcludeDiagnosis starts a pair
+  fo.start_correction = single->aero_correction;
+  fo.start = {single->values[0], {root.params[0].lo, root.params[1].lo}};
+  auto pair = FitHypothesis(*setup->forward, Hypothesis{{Effect::kSensorDelay, Effect::kRootFlexibility}}, fo);
+  ASSERT_TRUE(pair.ok()) << pair.status().message();
+  EXPECT_LE(pair->chi2_train, single->chi2_train * (1.0 + 1e-3));
 }
 
 // An effect's own threshold delta_e acts on that effect alone: made prohibitive
@@ -223,6 +269,34 @@ TEST(Diagnose, RecoversAVerySoftRootOnTheLattice) {
   ASSERT_TRUE(r->flutter_after.found);
   EXPECT_NEAR(r->flutter_after.speed_m_s, v_truth, 0.01 * v_truth);
   EXPECT_LT(std::abs(r->flutter_after.speed_m_s - v_truth), std::abs(r->flutter_before.speed_m_s - v_truth));
+}
+
+// A tip end plate is lift at the tip and the plate's own mass: on data of a 0.2 m plate
+// of 2 kg/m^2 (0.14 kg at the tip's mid-chord, pitch inertia m (c^2 + h^2)/12), the
+// end-plate candidate recovers both within their intervals; a plate without its mass
+// would leave the modes' shift to an added mass.
+TEST(Diagnose, RecoversAnEndPlateAndItsMassOnTheLattice) {
+  aeroelastic::WingModel truth = Kth();
+  truth.aero.theory = aero::Theory::kDlm;
+  const double h = 0.2, rho_a = 2.0, c = 0.35, m = rho_a * h * c;
+  truth.aero.end_plate_height_m = h;
+  truth.structure.point_masses.push_back({truth.structure.semispan, 0.5 * c, m, m * (c * c + h * h) / 12.0});
+  DiagnosisOptions o = Options();
+  o.forward.theory = aero::Theory::kDlm;
+  o.candidates = {Effect::kEndPlates, Effect::kAddedMass, Effect::kStructuralDamping};
+  auto r = Diagnose(Kth(), Synthetic(truth, 0.95, 29, 29), o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_FALSE(r->effects.empty());
+  EXPECT_EQ(r->effects[0], "end_plates");
+  const CandidateResult* e = FindCandidate(*r, "end_plates");
+  ASSERT_NE(e, nullptr);
+  ASSERT_EQ(e->intervals.size(), 2u);  // height_m, areal_density_kg_m2
+  for (int k : {0, 1}) {
+    const double t = k == 0 ? h : rho_a;
+    EXPECT_LE(e->intervals[k].first, t) << e->param_names[k];
+    EXPECT_GE(e->intervals[k].second, t) << e->param_names[k];
+  }
+  EXPECT_LT(r->held_out_chi2.after, 1.3);
 }
 
 TEST(Diagnose, RecoversModalDampingPerMode) {
