@@ -3,18 +3,25 @@
 JSONs (diagnose_suite.py), never on the sealed seed 2026 (docs/diagnosis.md, "Calibration"):
 per-effect thresholds delta_e = the Q-quantile (default 0.6) of ln(chi2_none / chi2_e) over
 the cases without e, then delta_0, kappa and the `unexplained` rule by coordinate search
-(objective top-1 + top-3/2 - Brier/2), and a half-split check.
+(objective top-1 + top-3/2 - Brier/2), and a half-split check. The servo holds the
+latency (a pure delay is a servo with w_n -> infinity): its extra parameters must also earn
+a margin over the latency, the Q-quantile of ln(chi2_latency / chi2_servo) over the cases
+with a latency and no servo (their spurious gain on pure-delay data).
+Several development suites calibrate together; with more than one, each suite is also
+scored with the knobs tuned on the others.
 
-    calibrate.py SUITE RUNS
+    calibrate.py SUITE RUNS [SUITE RUNS ...]
 """
 import json, glob, math, os, sys, itertools
-suite, runs = sys.argv[1], sys.argv[2]
+args = sys.argv[1:]
+if len(args) < 2 or len(args) % 2: sys.exit(__doc__)
 EFF = ['end_plates','flap_effectiveness','actuator','sensor_delay','structural_damping','added_mass','root_flexibility','wall_blockage']
 recs = []
-for f in sorted(glob.glob(runs + '/*.json')):
-    cid = os.path.basename(f)[:-5]
-    s = json.load(open(f'{suite}/sealed/{cid}.json')); j = json.load(open(f))
-    recs.append((cid, s['labels'], j['hypotheses']))
+for suite, runs in zip(args[0::2], args[1::2]):
+    for f in sorted(glob.glob(runs + '/*.json')):
+        cid = os.path.basename(f)[:-5]
+        s = json.load(open(f'{suite}/sealed/{cid}.json')); j = json.load(open(f))
+        recs.append((suite + '/' + cid, s['labels'], j['hypotheses']))
 def decide(hyps, P):
     S = []
     for h in hyps:
@@ -58,6 +65,15 @@ def extras(subset=None):
     # The servo and the latency are one look-alike pair in FRF-only data: one threshold,
     # so that a tie goes to the hypothesis with fewer parameters.
     x['actuator'] = x['sensor_delay'] = max(x.get('actuator', 0), x.get('sensor_delay', 0))
+    gain = []
+    for cid, lab, hyps in recs:
+        if subset is not None and cid not in subset: continue
+        if 'sensor_delay' not in lab or 'actuator' in lab: continue
+        c = {h['effects']: h['chi2_eff_per_point'] for h in hyps}
+        if 'actuator' in c and 'sensor_delay' in c:
+            gain.append(math.log(max(c['sensor_delay'], 0.5) / max(c['actuator'], 0.5)))
+    if gain and os.environ.get('NESTED', '1') == '1':
+        x['actuator'] += max(0.0, sorted(gain)[int(q * (len(gain) - 1))])
     return x
 def tune(subset=None):
     P = {'d0': 0.05, 'k': 8.0, 'uc': 3.0, 'us': 0.5, **extras(subset)}
@@ -71,6 +87,12 @@ P = tune()
 print('q', q, {k: round(v, 3) for k, v in P.items()})
 print('all: top1 %d top3 %d Brier %.3f of %d' % evaluate(P))
 ids = [r[0] for r in recs]
+suites = sorted({i.rsplit('/', 1)[0] for i in ids})
+if len(suites) > 1:
+    for test in suites:
+        a = {i for i in ids if not i.startswith(test + '/')}; b = set(ids) - a
+        Q2 = tune(a)
+        print('leave-suite-out: test', test, evaluate(Q2, b), {k: round(v, 3) for k, v in Q2.items()})
 for a, b in ((set(ids[0::2]), set(ids[1::2])), (set(ids[1::2]), set(ids[0::2]))):
     Q2 = tune(a)
     print('split: train', evaluate(Q2, a)[:3], 'test', evaluate(Q2, b))
