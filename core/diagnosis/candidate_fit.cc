@@ -322,26 +322,24 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
       }
     };
     {
-      std::vector<double> xn = from0;
+      std::vector<double> xn = from0;  // every effect at its null
       int k = 0;
       for (const EffectSpec& s : L.specs)
         for (const ParamSpec& p : s.params) xn[k++] = p.log ? std::log(p.null_value) : p.null_value;
       cost_at(Clamp(xn, lo, hi));
-    }
-    // A pair also starts from each of its effects alone (the other at its null), so that
-    // it never starts worse than its better single: the other single's values may have
-    // absorbed the first's effect (s78/c038: a servo at chi2_eff 23, the root springs'
-    // single at 339, their pair from both singles' values ended at 194).
-    if (L.specs.size() > 1) {
-      for (std::size_t e = 0; e < L.specs.size(); ++e) {
-        std::vector<double> xe = from0;
-        int k = 0;
-        for (std::size_t f = 0; f < L.specs.size(); ++f)
-          for (const ParamSpec& p : L.specs[f].params) {
-            if (f != e) xe[k] = p.log ? std::log(p.null_value) : p.null_value;
-            ++k;
-          }
-        cost_at(Clamp(xe, lo, hi));
+      // A pair also starts from each of its effects alone (the others at their null), so
+      // that it never starts worse than its better single: the other single's values may
+      // have absorbed the first's effect (s78/c038: a servo at chi2_eff 23, the root
+      // springs' single at 339, their pair from both singles' values ended at 194).
+      if (L.specs.size() > 1) {
+        k = 0;
+        for (const EffectSpec& s : L.specs) {
+          std::vector<double> xe = xn;
+          const int n = static_cast<int>(s.params.size());
+          std::copy(from0.begin() + k, from0.begin() + k + n, xe.begin() + k);
+          cost_at(Clamp(xe, lo, hi));
+          k += n;
+        }
       }
     }
     if (!o.start.empty()) return best;

@@ -52,6 +52,15 @@ std::vector<io::MeasuredFrfRow> Synthetic(const aeroelastic::WingModel& model, d
   return rows;
 }
 
+// Each truth value inside its candidate's 95 % interval, in parameter order.
+void ExpectWithinIntervals(const CandidateResult& c, const std::vector<double>& truth) {
+  ASSERT_EQ(c.intervals.size(), truth.size());
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    EXPECT_LE(c.intervals[k].first, truth[k]) << c.param_names[k];
+    EXPECT_GE(c.intervals[k].second, truth[k]) << c.param_names[k];
+  }
+}
+
 DiagnosisOptions Options() {
   DiagnosisOptions o;
   o.data.averages = 29;
@@ -132,11 +141,7 @@ TEST(Diagnose, RecoversALatencyAndItsSpread) {
   const CandidateResult* c = FindCandidate(*r, "sensor_delay");
   ASSERT_NE(c, nullptr);
   ASSERT_EQ(c->intervals.size(), 2u);
-  for (int k : {0, 1}) {
-    const double t = k == 0 ? 0.012 : 0.02;
-    EXPECT_LE(c->intervals[k].first, t) << c->param_names[k];
-    EXPECT_GE(c->intervals[k].second, t) << c->param_names[k];
-  }
+  ExpectWithinIntervals(*c, {0.012, 0.02});
   EXPECT_LT(r->held_out_chi2.after, 1.3);
   EXPECT_EQ(r->updated_model.structure.sensors[2].delay_spread_s, c->values[1]);
 }
@@ -215,11 +220,7 @@ void ExpectRootRecovered(const DiagnosisResult& r, const aeroelastic::WingModel&
   const CandidateResult* c = FindCandidate(r, "root_flexibility");
   ASSERT_NE(c, nullptr);
   ASSERT_EQ(c->intervals.size(), 2u);
-  for (int k : {0, 1}) {
-    const double t = k == 0 ? *truth.structure.root_bending_stiffness : *truth.structure.root_torsion_stiffness;
-    EXPECT_LE(c->intervals[k].first, t) << c->param_names[k];
-    EXPECT_GE(c->intervals[k].second, t) << c->param_names[k];
-  }
+  ExpectWithinIntervals(*c, {*truth.structure.root_bending_stiffness, *truth.structure.root_torsion_stiffness});
   EXPECT_LT(r.held_out_chi2.after, 1.3);
 }
 
@@ -291,11 +292,7 @@ TEST(Diagnose, RecoversAnEndPlateAndItsMassOnTheLattice) {
   const CandidateResult* e = FindCandidate(*r, "end_plates");
   ASSERT_NE(e, nullptr);
   ASSERT_EQ(e->intervals.size(), 2u);  // height_m, areal_density_kg_m2
-  for (int k : {0, 1}) {
-    const double t = k == 0 ? h : rho_a;
-    EXPECT_LE(e->intervals[k].first, t) << e->param_names[k];
-    EXPECT_GE(e->intervals[k].second, t) << e->param_names[k];
-  }
+  ExpectWithinIntervals(*e, {h, rho_a});
   EXPECT_LT(r->held_out_chi2.after, 1.3);
 }
 
