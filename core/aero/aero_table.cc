@@ -156,6 +156,7 @@ StatusOr<AeroTable> AeroTable::Build(const structure::WingStructure& wing,
     opt.panels_spanwise = settings.panels_spanwise;
     opt.spacing = settings.cosine_chordwise ? dlm::ChordwiseSpacing::kCosine : dlm::ChordwiseSpacing::kUniform;
     opt.end_plate_height_m = settings.end_plate_height_m;
+    opt.dof_basis = settings.dlm_dof_basis;
     AEROMU_ASSIGN_OR_RETURN(const dlm::DlmWing dw, dlm::DlmWing::Create(wing, modal, opt));
     std::vector<Status> status(n, Status::Ok());
     auto body = [&](int i) {

@@ -118,14 +118,14 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
 
 double RelativeFitCost(Effect e) {
   switch (e) {
-    case Effect::kEndPlates: return 5.3;
-    case Effect::kAddedMass: return 1.88;
-    case Effect::kRootFlexibility: return 1.68;
-    case Effect::kFlapEffectiveness: return 1.1;
-    case Effect::kStructuralDamping: return 0.67;
-    case Effect::kWallBlockage: return 0.35;
-    case Effect::kActuator: return 0.3;
-    case Effect::kSensorDelay: return 0.23;
+    case Effect::kEndPlates: return 2.6;
+    case Effect::kAddedMass: return 1.1;
+    case Effect::kRootFlexibility: return 1.0;
+    case Effect::kFlapEffectiveness: return 0.57;
+    case Effect::kStructuralDamping: return 0.65;
+    case Effect::kWallBlockage: return 0.34;
+    case Effect::kActuator: return 0.29;
+    case Effect::kSensorDelay: return 0.22;
   }
   return 1.0;
 }

@@ -111,13 +111,17 @@ StatusOr<aeroelastic::WingSystem> ForwardModel::Build(const aeroelastic::WingMod
   return aeroelastic::BuildWingSystem(model, "", nullptr, build_options_);
 }
 
-StatusOr<aeroelastic::AeroelasticSystem> ForwardModel::FitBuild(const aeroelastic::WingModel& model) const {
+StatusOr<aeroelastic::AeroelasticSystem> ForwardModel::FitBuild(const aeroelastic::WingModel& model,
+                                                                 bool lattice_fixed) const {
   if (model.actuator) AEROMU_RETURN_IF_ERROR(model.actuator->Validate());
   AEROMU_ASSIGN_OR_RETURN(const structure::ModalModel modal, aeroelastic::BuildModalModel(model));
   aero::AeroSettings st = model.aero;
   if (options_.theory) st.theory = *options_.theory;
   st.k_points = std::max(4, options_.fit_k_points);
   st.k_max = fit_k_max_;
+  // A fit that re-solves the modes on one lattice pays the per-DOF solve once; one
+  // that moves the plate would pay it at every new height (dlm_forces.h).
+  st.dlm_dof_basis = lattice_fixed;
   // The fits change the modes (or the end plate) but not the planform: the lifting line's
   // mode-independent part is shared across rebuilds (and threads; bounded, thread-safe).
   static aero::LiftingLineOperatorCache operators;
@@ -160,7 +164,8 @@ StatusOr<aeroelastic::AeroelasticSystem> ForwardModel::SystemWith(
     const Hypothesis& h, const std::vector<std::vector<double>>& values) const {
   if (NeedsRebuild(h, nominal_)) {
     AEROMU_ASSIGN_OR_RETURN(const aeroelastic::WingModel m, ModelWith(h, values));
-    return FitBuild(m);
+    const bool plate = std::find(h.effects.begin(), h.effects.end(), Effect::kEndPlates) != h.effects.end();
+    return FitBuild(m, !plate);
   }
   aeroelastic::AeroelasticSystem s = *fit_base_;
   for (std::size_t i = 0; i < h.effects.size(); ++i) {

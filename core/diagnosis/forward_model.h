@@ -90,7 +90,10 @@ class ForwardModel {
   /// The full build of `model` with the options of this data set.
   StatusOr<aeroelastic::WingSystem> Build(const aeroelastic::WingModel& model) const;
   /// The fits' build: the same model on a table that covers only the data's k range.
-  StatusOr<aeroelastic::AeroelasticSystem> FitBuild(const aeroelastic::WingModel& model) const;
+  /// `lattice_fixed`: the fit keeps the lattice (no plate height in it), so the
+  /// DLM's per-DOF solve is cached across its steps (dlm::DlmOptions::dof_basis).
+  StatusOr<aeroelastic::AeroelasticSystem> FitBuild(const aeroelastic::WingModel& model,
+                                                    bool lattice_fixed = true) const;
 
   /// Predicted measurement at every data point of the speeds with use_speed[i]
   /// (others left as they are); `omega_factors` (empty = 1) scale the in-vacuum

@@ -10,6 +10,12 @@
 // flap achieves. A lifting surface does not split circulatory and apparent-mass
 // pressures, so the whole flap load scales (the lifting line scales the
 // circulatory upwash only).
+//
+// With DlmOptions::dof_basis the box modes are those of the unit DOF vectors
+// (H = H_dof Phi, Z = Z_dof Phi: the interpolation is linear in the DOFs), so
+//   A = Phi^T K Phi,  K(nu) = Z_dof^T diag(area) D(nu)^-1 (i nu H_dof + G_dof),
+// with K cached per lattice, FE mesh and frequency: a fit that re-solves the modes
+// (masses, springs) pays one M-column product per frequency instead of a solve.
 #pragma once
 
 #include <Eigen/Dense>
@@ -43,21 +49,32 @@ class DlmWing {
   StatusOr<ModalForces> Compute(double k, double b_ref) const;
   /// Box pressures Delta Cp (N x (M+1)) at nu = omega/U.
   Eigen::MatrixXcd Pressures(double nu) const;
+  /// Normalwash w/U of the flap rotation at nu, with the flap effectiveness (N).
+  Eigen::VectorXcd FlapNormalwash(double nu) const;
 
   const WingLattice& lattice() const { return wl_; }
   const BoxModes& box_modes() const { return bm_; }
-  const InfluenceModel& influence() const { return *influence_; }
 
  private:
-  DlmWing(WingLattice wl, BoxModes bm, std::shared_ptr<const InfluenceModel> inf)
-      : wl_(std::move(wl)), bm_(std::move(bm)), influence_(std::move(inf)) {}
+  DlmWing(WingLattice wl, BoxModes bm) : wl_(std::move(wl)), bm_(std::move(bm)) {}
+  Eigen::MatrixXcd Solve(double nu, const Eigen::MatrixXcd& w) const;  // D(nu)^-1 w
+  Eigen::MatrixXcd DofForces(double nu) const;                          // K(nu), on a cache miss
   double flap_effectiveness_ = 1.0, flap_lag_flap_chords_ = 0.0;
   WingLattice wl_;
   BoxModes bm_;
-  std::shared_ptr<const InfluenceModel> influence_;  // LatticeCache::Shared()'s
-  std::vector<double> key_;                          // the lattice's LatticeCache key
-  Eigen::MatrixXd ZtS_;  // Z^T diag(area), M x N
-  Eigen::PartialPivLU<Eigen::MatrixXd> steady_lu_;
+  // LatticeCache::Shared()'s: the whole lattice's, or (with an end plate) the bare
+  // wing's bordered by the plate boxes (bordered_aic.h).
+  std::shared_ptr<const InfluenceModel> influence_;
+  std::shared_ptr<const BorderedInfluence> bordered_;
+  std::vector<double> key_;  // the lattice's LatticeCache key
+  Eigen::MatrixXd ZtS_;      // Z^T diag(area), M x N
+  // dof_basis: the unit DOF vectors' box modes, Phi, and K's cache key (the
+  // lattice's and the mesh's).
+  bool dof_basis_ = false;
+  BoxModes bm_dof_;
+  Eigen::MatrixXd Phi_;
+  std::vector<double> dof_key_;
+  std::shared_ptr<const SteadyAicFactor> steady_lu_;  // LatticeCache::Shared()'s
 };
 
 }  // namespace aeromu::dlm

@@ -23,8 +23,25 @@ struct KeyHash {
 
 StatusOr<InfluenceModel> InfluenceModel::Create(const Lattice& lattice, bool steady_only) {
   const int N = static_cast<int>(lattice.boxes.size());
+  return Build(lattice, {0, N}, {0, N}, steady_only);
+}
+
+StatusOr<InfluenceModel> InfluenceModel::CreateBlock(const Lattice& lattice, BoxRange receivers, BoxRange senders) {
+  return Build(lattice, receivers, senders, false);
+}
+
+StatusOr<InfluenceModel> InfluenceModel::Build(const Lattice& lattice, BoxRange receivers, BoxRange senders,
+                                               bool steady_only) {
+  const int N = static_cast<int>(lattice.boxes.size());
   if (N < 1) return InvalidArgument("doublet lattice: no boxes");
-  if (!steady_only && static_cast<long long>(N) * N * (1 + lattice.images.size()) * kLineSamples > 200000000LL) {
+  for (const BoxRange& r : {receivers, senders})
+    if (r.begin < 0 || r.end > N || r.size() < 1) {
+      std::ostringstream os;
+      os << "doublet lattice: box range [" << r.begin << ", " << r.end << ") is not inside the " << N << " boxes";
+      return InvalidArgument(os.str());
+    }
+  const long long R = receivers.size(), S = senders.size();
+  if (!steady_only && R * S * (1 + static_cast<long long>(lattice.images.size())) * kLineSamples > 200000000LL) {
     std::ostringstream os;
     os << "doublet lattice: " << N << " boxes are too many (memory of the influence terms)";
     return InvalidArgument(os.str());
@@ -40,7 +57,7 @@ StatusOr<InfluenceModel> InfluenceModel::Create(const Lattice& lattice, bool ste
   const double h = 1e-11 * extent;  // quantum of the distinct-sample key
 
   InfluenceModel m;
-  m.D0_ = Eigen::MatrixXd::Zero(N, N);
+  m.D0_ = Eigen::MatrixXd::Zero(R, S);
   std::unordered_map<std::pair<long long, long long>, std::int32_t, KeyHash> index;
   auto sample_of = [&](double x0, double r1, bool q2) {
     const std::pair<long long, long long> key(std::llround(x0 / h), std::llround(r1 / h));
@@ -57,8 +74,8 @@ StatusOr<InfluenceModel> InfluenceModel::Create(const Lattice& lattice, bool ste
   std::vector<SpanImage> all{{1.0, 0.0}};
   all.insert(all.end(), lattice.images.begin(), lattice.images.end());
   m.steady_only_ = steady_only;
-  if (!steady_only) m.terms_.reserve(static_cast<std::size_t>(N) * N * all.size() * kLineSamples);
-  for (int k = 0; k < N; ++k) {
+  if (!steady_only) m.terms_.reserve(static_cast<std::size_t>(R * S) * all.size() * kLineSamples);
+  for (int k = senders.begin; k < senders.end; ++k) {
     for (const SpanImage& im : all) {
       const Box s = (im.sign_y == 1.0 && im.shift_y == 0.0) ? lattice.boxes[k] : ImageOf(lattice.boxes[k], im);
       const Eigen::Vector3d mid = 0.5 * (s.A + s.B);
@@ -68,10 +85,11 @@ StatusOr<InfluenceModel> InfluenceModel::Create(const Lattice& lattice, bool ste
       const Eigen::Vector3d ns = s.normal;
       // The kernel gives the downwash (kernel.h): minus the normalwash along n_r.
       const double dx8 = -s.chord * kInv8Pi;
-      for (int j = 0; j < N; ++j) {
+      for (int j = receivers.begin; j < receivers.end; ++j) {
         const Box& r = lattice.boxes[j];
         const Eigen::Vector3d& P = r.colloc;
-        m.D0_(j, k) += 0.5 * s.chord * r.normal.dot(HorseshoeVelocity(P, s.A, s.B));
+        const int jl = j - receivers.begin, kl = k - senders.begin;
+        m.D0_(jl, kl) += 0.5 * s.chord * r.normal.dot(HorseshoeVelocity(P, s.A, s.B));
         if (steady_only) continue;
         const Eigen::Vector3d d = P - mid;
         const double ybar = d.dot(span_dir) / (2.0 * e);
@@ -79,7 +97,7 @@ StatusOr<InfluenceModel> InfluenceModel::Create(const Lattice& lattice, bool ste
         const LineWeights w = ComputeLineWeights(e, ybar, zbar);
         const double T1 = r.normal.dot(ns);
         const bool nonplanar = w.w2[0] != 0.0 || w.w2[2] != 0.0 || w.w2[4] != 0.0;
-        const std::int32_t entry = j + N * k;
+        const std::int32_t entry = static_cast<std::int32_t>(jl + R * kl);
         for (int i = 0; i < kLineSamples; ++i) {
           const Eigen::Vector3d Q = mid + (0.5 * kLineSampleS[i]) * AB;
           const double x0 = P.x() - Q.x();
@@ -99,6 +117,11 @@ StatusOr<InfluenceModel> InfluenceModel::Create(const Lattice& lattice, bool ste
     }
   }
   return m;
+}
+
+std::size_t InfluenceModel::bytes() const {
+  return static_cast<std::size_t>(D0_.size()) * sizeof(double) + terms_.size() * sizeof(Term) +
+         nonplanar_terms_.size() * sizeof(NonplanarTerm) + sample_x0_.size() * (2 * sizeof(double) + 1);
 }
 
 Eigen::MatrixXcd InfluenceModel::Aic(double nu) const {

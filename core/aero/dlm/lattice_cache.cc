@@ -22,17 +22,23 @@ LatticeCache& LatticeCache::Shared() {
   return cache;
 }
 
-std::shared_ptr<const LatticeCache::Entry> LatticeCache::Find(const std::vector<double>& geometry, double nu) const {
+std::shared_ptr<const LatticeCache::Entry> LatticeCache::Find(Kind kind, const std::vector<double>& geometry,
+                                                              double nu) {
   std::lock_guard<std::mutex> lock(mu_);
-  for (const auto& e : entries_)
-    if (e->nu == nu && e->geometry == geometry) return e;
+  for (auto it = entries_.begin(); it != entries_.end(); ++it)
+    if ((*it)->kind == kind && (*it)->nu == nu && (*it)->geometry == geometry) {
+      std::shared_ptr<const Entry> e = *it;  // now the newest: a bare wing under many plates stays
+      entries_.erase(it);
+      entries_.push_back(e);
+      return e;
+    }
   return nullptr;
 }
 
 void LatticeCache::Insert(std::shared_ptr<const Entry> e) {
   std::lock_guard<std::mutex> lock(mu_);
   for (const auto& x : entries_)
-    if (x->nu == e->nu && x->geometry == e->geometry) return;  // another thread was first
+    if (x->kind == e->kind && x->nu == e->nu && x->geometry == e->geometry) return;  // another thread was first
   if (e->bytes > max_bytes_) return;
   while (!entries_.empty() && bytes_ + e->bytes > max_bytes_) {
     bytes_ -= entries_.front()->bytes;
@@ -44,12 +50,11 @@ void LatticeCache::Insert(std::shared_ptr<const Entry> e) {
 
 StatusOr<std::shared_ptr<const InfluenceModel>> LatticeCache::Influence(const std::vector<double>& g,
                                                                        const Lattice& lattice) {
-  if (auto e = Find(g, -1.0)) return e->influence;
+  if (auto e = Find(Kind::kInfluence, g, -1.0)) return e->influence;
   AEROMU_ASSIGN_OR_RETURN(InfluenceModel inf, InfluenceModel::Create(lattice));
   auto e = std::make_shared<Entry>();
-  const auto n = static_cast<std::size_t>(inf.size());
   e->influence = std::make_shared<const InfluenceModel>(std::move(inf));
-  e->bytes = g.size() * sizeof(double) + n * n * sizeof(double) * 4;  // D0 and the kernel terms, about
+  e->bytes = g.size() * sizeof(double) + e->influence->bytes();
   e->geometry = g;
   Insert(e);
   return e->influence;
@@ -57,8 +62,9 @@ StatusOr<std::shared_ptr<const InfluenceModel>> LatticeCache::Influence(const st
 
 std::shared_ptr<const AicFactor> LatticeCache::Factor(const std::vector<double>& g, const InfluenceModel& influence,
                                                       double nu) {
-  if (auto e = Find(g, nu)) return e->factor;
+  if (auto e = Find(Kind::kFactor, g, nu)) return e->factor;
   auto e = std::make_shared<Entry>();
+  e->kind = Kind::kFactor;
   e->nu = nu;
   e->factor = std::make_shared<const AicFactor>(influence.Aic(nu));
   const auto n = static_cast<std::size_t>(influence.size());
@@ -66,6 +72,66 @@ std::shared_ptr<const AicFactor> LatticeCache::Factor(const std::vector<double>&
   e->geometry = g;
   Insert(e);
   return e->factor;
+}
+
+std::shared_ptr<const SteadyAicFactor> LatticeCache::SteadyFactor(const std::vector<double>& g,
+                                                                  const Eigen::MatrixXd& steady) {
+  if (auto e = Find(Kind::kSteadyFactor, g, 0.0)) return e->steady_factor;
+  auto e = std::make_shared<Entry>();
+  e->kind = Kind::kSteadyFactor;
+  e->nu = 0.0;
+  e->steady_factor = std::make_shared<const SteadyAicFactor>(steady);
+  e->bytes = g.size() * sizeof(double) + static_cast<std::size_t>(steady.size()) * sizeof(double) +
+             static_cast<std::size_t>(steady.rows()) * sizeof(int);
+  e->geometry = g;
+  Insert(e);
+  return e->steady_factor;
+}
+
+StatusOr<std::shared_ptr<const BorderedInfluence>> LatticeCache::Bordered(const std::vector<double>& g,
+                                                                         const Lattice& lattice, int n) {
+  if (auto e = Find(Kind::kBordered, g, -1.0)) return e->bordered;
+  const int N = static_cast<int>(lattice.boxes.size());
+  if (n < 1 || n >= N) return InvalidArgument("doublet lattice: a bordered lattice needs 1 <= n < its boxes");
+  const Lattice base = BaseLattice(lattice, n);
+  auto b = std::make_shared<BorderedInfluence>();
+  b->base_key = Key(base);
+  AEROMU_ASSIGN_OR_RETURN(b->base, Influence(b->base_key, base));
+  AEROMU_ASSIGN_OR_RETURN(b->border_cols, InfluenceModel::CreateBlock(lattice, {0, N}, {n, N}));
+  AEROMU_ASSIGN_OR_RETURN(b->border_rows, InfluenceModel::CreateBlock(lattice, {n, N}, {0, n}));
+  auto e = std::make_shared<Entry>();
+  e->kind = Kind::kBordered;
+  e->bordered = b;
+  e->bytes = g.size() * sizeof(double) + b->border_cols.bytes() + b->border_rows.bytes();
+  e->geometry = g;
+  Insert(e);
+  return e->bordered;
+}
+
+std::shared_ptr<const BorderedFactor> LatticeCache::BorderedFactorAt(const std::vector<double>& g,
+                                                                     const BorderedInfluence& b, double nu) {
+  if (auto e = Find(Kind::kBorderedFactor, g, nu)) return e->bordered_factor;
+  auto e = std::make_shared<Entry>();
+  e->kind = Kind::kBorderedFactor;
+  e->nu = nu;
+  e->bordered_factor = std::make_shared<const BorderedFactor>(Factor(b.base_key, *b.base, nu), b, nu);
+  e->bytes = g.size() * sizeof(double) + e->bordered_factor->bytes();
+  e->geometry = g;
+  Insert(e);
+  return e->bordered_factor;
+}
+
+std::shared_ptr<const Eigen::MatrixXcd> LatticeCache::DofForces(const std::vector<double>& g, double nu,
+                                                               const std::function<Eigen::MatrixXcd()>& make) {
+  if (auto e = Find(Kind::kDofForces, g, nu)) return e->dof_forces;
+  auto e = std::make_shared<Entry>();
+  e->kind = Kind::kDofForces;
+  e->nu = nu;
+  e->dof_forces = std::make_shared<const Eigen::MatrixXcd>(make());
+  e->bytes = g.size() * sizeof(double) + static_cast<std::size_t>(e->dof_forces->size()) * sizeof(std::complex<double>);
+  e->geometry = g;
+  Insert(e);
+  return e->dof_forces;
 }
 
 std::size_t LatticeCache::bytes() const {

@@ -1,28 +1,30 @@
 // What depends on a lattice's geometry alone, kept across DlmWing builds: its
-// influence model (D0, line weights, kernel samples) and the LU factors of D(nu).
+// influence model (D0, line weights, kernel samples) and the LU factors of D(nu)
+// and of D0.
 // Fits that change only the modes (added masses, root springs), the flap
 // effectiveness or nothing aerodynamic rebuild the same lattice at the same
 // frequencies many times; the mode shapes enter only the normalwash and the load
-// projection (dlm_forces.h). Bounded in bytes, first in first out; thread-safe.
+// projection (dlm_forces.h). Bounded in bytes, least recently used out; thread-safe.
 // A hit returns the very object a miss computed, so results are bit for bit those
-// of a fresh build.
+// of a fresh build. A lattice bordered by an end plate keeps its bare wing's entries
+// and adds its own border blocks and Schur factors (bordered_aic.h).
 #pragma once
 
 #include <cstddef>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <vector>
 
 #include <Eigen/Dense>
 
+#include "core/aero/dlm/bordered_aic.h"
 #include "core/aero/dlm/influence.h"
 #include "core/aero/dlm/lattice.h"
 #include "core/common/status.h"
 
 namespace aeromu::dlm {
-
-using AicFactor = Eigen::PartialPivLU<Eigen::MatrixXcd>;
 
 class LatticeCache {
  public:
@@ -37,23 +39,45 @@ class LatticeCache {
   /// The LU factors of influence.Aic(nu); `influence` must be Influence(key, ...)'s.
   std::shared_ptr<const AicFactor> Factor(const std::vector<double>& key, const InfluenceModel& influence, double nu);
 
+  /// The LU factors of the steady matrix D0 (`steady`, the lattice's SteadyAic()).
+  std::shared_ptr<const SteadyAicFactor> SteadyFactor(const std::vector<double>& key, const Eigen::MatrixXd& steady);
+
+  /// A matrix of the lattice at nu that `make` computes on a miss (DlmWing's DOF-basis
+  /// forces K(nu); `key` names the lattice and whatever else K depends on).
+  std::shared_ptr<const Eigen::MatrixXcd> DofForces(const std::vector<double>& key, double nu,
+                                                    const std::function<Eigen::MatrixXcd()>& make);
+
+  /// `lattice` (key `key`) as its first n boxes bordered by the rest; the base's
+  /// D_ww and factors are Influence() and Factor() of the base lattice's key.
+  StatusOr<std::shared_ptr<const BorderedInfluence>> Bordered(const std::vector<double>& key, const Lattice& lattice,
+                                                              int n);
+  /// The Schur factors at nu; `bordered` must be Bordered(key, ...)'s.
+  std::shared_ptr<const BorderedFactor> BorderedFactorAt(const std::vector<double>& key,
+                                                         const BorderedInfluence& bordered, double nu);
+
   std::size_t bytes() const;
   std::size_t entries() const;
 
  private:
+  enum class Kind { kInfluence, kFactor, kSteadyFactor, kBordered, kBorderedFactor, kDofForces };
   struct Entry {
+    Kind kind = Kind::kInfluence;
     std::vector<double> geometry;  // the lattice, flattened: the key
-    double nu = -1.0;              // < 0: the influence model
+    double nu = -1.0;              // of the factors
     std::shared_ptr<const InfluenceModel> influence;
     std::shared_ptr<const AicFactor> factor;
+    std::shared_ptr<const SteadyAicFactor> steady_factor;
+    std::shared_ptr<const BorderedInfluence> bordered;
+    std::shared_ptr<const BorderedFactor> bordered_factor;
+    std::shared_ptr<const Eigen::MatrixXcd> dof_forces;
     std::size_t bytes = 0;
   };
-  std::shared_ptr<const Entry> Find(const std::vector<double>& geometry, double nu) const;
+  std::shared_ptr<const Entry> Find(Kind kind, const std::vector<double>& geometry, double nu);
   void Insert(std::shared_ptr<const Entry> e);
 
   const std::size_t max_bytes_;
   mutable std::mutex mu_;
-  std::deque<std::shared_ptr<const Entry>> entries_;  // Guarded by mu_. Oldest first.
+  std::deque<std::shared_ptr<const Entry>> entries_;  // Guarded by mu_. Least recently used first.
   std::size_t bytes_ = 0;                             // Guarded by mu_.
 };
 

@@ -28,6 +28,10 @@ struct DlmOptions {
   int panels_spanwise = 24;   ///< strips from root to tip
   ChordwiseSpacing spacing = ChordwiseSpacing::kUniform;
   double end_plate_height_m = 0.0;  ///< total height of a tip end plate; 0 = none
+  /// A, a through the lattice solved once per frequency for every free FE DOF
+  /// (cached): A = Phi^T K Phi (dlm_forces.h). For fits that re-solve the modes
+  /// on one lattice; the forces of the direct solve to rounding. Not a model key.
+  bool dof_basis = false;
   Status Validate() const;          // names the aero.* key
 };
 

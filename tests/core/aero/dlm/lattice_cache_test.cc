@@ -55,15 +55,18 @@ TEST(LatticeCache, KeepsWithinItsByteBoundAndServesTheSameObject) {
   const std::vector<double> key = LatticeCache::Key(wl.lattice);
   const std::size_t n = wl.lattice.boxes.size();
   const std::size_t factor_bytes = n * n * 16;
-  LatticeCache cache(3 * factor_bytes);
+  const std::size_t influence_bytes = InfluenceModel::Create(wl.lattice)->bytes() + key.size() * sizeof(double);
+  LatticeCache cache(influence_bytes + 3 * factor_bytes);
   const auto inf = *cache.Influence(key, wl.lattice);
   EXPECT_EQ(inf.get(), cache.Influence(key, wl.lattice)->get());
   const auto f1 = cache.Factor(key, *inf, 1.0);
   EXPECT_EQ(f1.get(), cache.Factor(key, *inf, 1.0).get());
-  for (double nu : {2.0, 3.0, 4.0, 5.0, 6.0}) cache.Factor(key, *inf, nu);
-  EXPECT_LE(cache.bytes(), 3 * factor_bytes);
+  // Enough newer factors to fill the room of the influence model and of three factors.
+  const int newer = static_cast<int>(influence_bytes / factor_bytes) + 5;
+  for (int i = 0; i < newer; ++i) cache.Factor(key, *inf, 2.0 + i);
+  EXPECT_LE(cache.bytes(), influence_bytes + 3 * factor_bytes);
   EXPECT_GE(cache.entries(), 1u);
-  // The oldest (nu = 1) was dropped: a new object, with the same bits.
+  // The least recently used (the influence, then nu = 1) were dropped: a new object, with the same bits.
   const auto f1b = cache.Factor(key, *inf, 1.0);
   EXPECT_NE(f1.get(), f1b.get());
   EXPECT_EQ((f1->matrixLU() - f1b->matrixLU()).cwiseAbs().maxCoeff(), 0.0);
