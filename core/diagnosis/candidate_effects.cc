@@ -67,7 +67,9 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
           "mass at the tip";
       break;
     case Effect::kFlapEffectiveness:
-      s.params = {{"effectiveness", 0.3, 1.3, 0.85, false, 1.0}, {"effectiveness_lag", 0.0, 3.0, 0.2, false, 0.0}};
+      // eta <= 1: thin-airfoil theory is the flap's upper bound (viscous and gap losses only
+      // lower it); an eta above 1 is the look-alike of a wall's lift interference.
+      s.params = {{"effectiveness", 0.3, 1.0, 0.85, false, 1.0}, {"effectiveness_lag", 0.0, 3.0, 0.2, false, 0.0}};
       s.rebuilds = true;
       s.signature = "one common factor on every output that grows with q, poles unchanged";
       break;
@@ -109,7 +111,9 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
       break;
     }
     case Effect::kWallBlockage:
-      s.params = {{"blockage", -0.05, 0.5, 0.05, false, 0.0}};
+      // dq >= 0: the solid and wake blockage of a closed test section raise the effective q
+      // (Maskell; Barlow, Rae & Pope, boundary corrections); below 0 it was the look-alike of a flap loss.
+      s.params = {{"blockage", 0.0, 0.5, 0.05, false, 0.0}};
       s.signature = "the response of a higher airspeed: q up, k down, uniform on all outputs";
       break;
   }

@@ -47,7 +47,7 @@ struct DiagnosisOptions {
   // Frozen from the development suites (virtual tunnel, seeds 77, 78 and 79, 210 cases,
   // diagnosed on the doublet lattice; never the sealed seed 2026), docs/diagnosis.md
   // "Calibration".
-  double effect_threshold = 0.0;      ///< delta_0, for every effect ...
+  double effect_threshold = 0.02;     ///< delta_0, for every effect ...
   /// ... plus this effect's own delta_e (indexed by Effect; missing = 0): how much
   /// the effect lowers chi^2_eff on data without it, because the nominal model's
   /// remaining error resembles it (60th percentile of ln(chi2_none / chi2_e) on the
@@ -56,20 +56,20 @@ struct DiagnosisOptions {
   /// chi2_servo) on the cases with a latency and no servo).
   std::vector<double> effect_threshold_extra = {
       0.006,  // end_plates
-      0.018,  // flap_effectiveness
+      0.001,  // flap_effectiveness
       0.041,  // actuator
       0.015,  // sensor_delay
       0.120,  // structural_damping
       0.059,  // added_mass
-      0.013,  // root_flexibility
-      0.048,  // wall_blockage
+      0.012,  // root_flexibility
+      0.012,  // wall_blockage
   };
   double param_penalty = 0.01;        ///< c_p.
   /// chi^2_eff / n below this counts as this in s: fits closer than the noise differ by
   /// chance (or by table interpolation on exact data), not by evidence; then fewer
   /// parameters and effects win.
   double chi2_floor = 0.5;
-  double sharpness = 16.0;            ///< kappa.
+  double sharpness = 24.0;            ///< kappa.
   double unexplained_chi2 = 2.0;      ///< chi^2_eff / n left by the best fix above this ...
   double unexplained_share = 0.2;     ///< ... and above this share of the nominal one: `unexplained`.
   std::optional<MeasuredFlutter> measured_flutter;

@@ -39,7 +39,8 @@ StatusOr<DlmWing> DlmWing::Create(const structure::WingStructure& wing,
     out.dof_basis_ = true;
     out.Phi_ = modal.Phi;
     out.dof_key_ = out.key_;
-    out.dof_key_.push_back(-1.0);  // a separator no coordinate count takes
+    out.dof_key_.push_back(static_cast<double>(out.key_.size()));  // the lengths: one reading only
+    out.dof_key_.push_back(static_cast<double>(modal.node_y.size()));
     out.dof_key_.insert(out.dof_key_.end(), modal.node_y.data(), modal.node_y.data() + modal.node_y.size());
     out.dof_key_.push_back(modal.root_slope_free ? 1.0 : 0.0);
     out.dof_key_.push_back(modal.root_twist_free ? 1.0 : 0.0);
