@@ -234,7 +234,7 @@ StatusOr<std::unique_ptr<const PreparedJob>> PrepareDiagnose(const JobRequest& r
 std::size_t DiagnosePoints(const JobRequest& r) { return CandidateNames(r).size(); }
 
 // Chunks of the candidates of about equal fitting cost (diagnosis::RelativeFitCost: one
-// end-plate fit costs what six of the light candidates do); each fits `none` itself and
+// end-plate fit costs about ten of the lightest); each fits `none` itself and
 // returns its fits.
 std::vector<JobRequest> SplitDiagnose(const JobRequest& r, int max_chunks) {
   const std::vector<std::string> names = CandidateNames(r);
