@@ -4,6 +4,15 @@
 #include <sstream>
 
 namespace aeromu::dlm {
+namespace {
+
+Eigen::VectorXd BoxAreas(const Lattice& lattice) {
+  Eigen::VectorXd area(static_cast<Eigen::Index>(lattice.boxes.size()));
+  for (Eigen::Index j = 0; j < area.size(); ++j) area(j) = lattice.boxes[static_cast<std::size_t>(j)].area;
+  return area;
+}
+
+}  // namespace
 
 StatusOr<DlmWing> DlmWing::Create(const structure::WingStructure& wing,
                                   const structure::ModalModel& modal, const DlmOptions& options) {
@@ -16,14 +25,12 @@ StatusOr<DlmWing> DlmWing::Create(const structure::WingStructure& wing,
   const int n_wing = out.wl_.strips * out.wl_.chordwise;
   if (n_wing < N) {
     AEROMU_ASSIGN_OR_RETURN(out.bordered_, LatticeCache::Shared().Bordered(out.key_, out.wl_.lattice, n_wing));
-    out.steady_lu_ = LatticeCache::Shared().SteadyFactor(out.key_, out.bordered_->SteadyAic());
+    out.steady_lu_ = LatticeCache::Shared().SteadyFactor(out.key_, [&] { return out.bordered_->SteadyAic(); });
   } else {
     AEROMU_ASSIGN_OR_RETURN(out.influence_, LatticeCache::Shared().Influence(out.key_, out.wl_.lattice));
-    out.steady_lu_ = LatticeCache::Shared().SteadyFactor(out.key_, out.influence_->SteadyAic());
+    out.steady_lu_ = LatticeCache::Shared().SteadyFactor(out.key_, [&] { return out.influence_->SteadyAic(); });
   }
-  Eigen::VectorXd area(N);
-  for (int j = 0; j < N; ++j) area(j) = out.wl_.lattice.boxes[j].area;
-  out.ZtS_ = out.bm_.Z.transpose() * area.asDiagonal();
+  out.ZtS_ = out.bm_.Z.transpose() * BoxAreas(out.wl_.lattice).asDiagonal();
   if (wing.flap) {
     out.flap_effectiveness_ = wing.flap->effectiveness;
     out.flap_lag_flap_chords_ = wing.flap->effectiveness_lag;
@@ -66,9 +73,7 @@ Eigen::MatrixXcd DlmWing::Solve(double nu, const Eigen::MatrixXcd& w) const {
 Eigen::MatrixXcd DlmWing::DofForces(double nu) const {
   const Eigen::Index D = bm_dof_.Z.cols();
   const Eigen::MatrixXcd w = cd(0.0, nu) * bm_dof_.H.leftCols(D).cast<cd>() + bm_dof_.G.leftCols(D).cast<cd>();
-  Eigen::VectorXd area(bm_dof_.Z.rows());
-  for (Eigen::Index j = 0; j < area.size(); ++j) area(j) = wl_.lattice.boxes[static_cast<std::size_t>(j)].area;
-  const Eigen::MatrixXd ZtS = bm_dof_.Z.transpose() * area.asDiagonal();
+  const Eigen::MatrixXd ZtS = bm_dof_.Z.transpose() * BoxAreas(wl_.lattice).asDiagonal();
   return ZtS.cast<cd>() * Solve(nu, w);
 }
 

@@ -48,49 +48,47 @@ void LatticeCache::Insert(std::shared_ptr<const Entry> e) {
   entries_.push_back(std::move(e));
 }
 
+void LatticeCache::Store(Kind kind, const std::vector<double>& g, double nu, std::shared_ptr<const void> value,
+                         std::size_t value_bytes) {
+  auto e = std::make_shared<Entry>();
+  e->kind = kind;
+  e->geometry = g;
+  e->nu = nu;
+  e->value = std::move(value);
+  e->bytes = g.size() * sizeof(double) + value_bytes;
+  Insert(std::move(e));
+}
+
 StatusOr<std::shared_ptr<const InfluenceModel>> LatticeCache::Influence(const std::vector<double>& g,
                                                                        const Lattice& lattice) {
-  if (auto e = Find(Kind::kInfluence, g, -1.0)) return e->influence;
+  if (auto hit = Lookup<InfluenceModel>(Kind::kInfluence, g, -1.0)) return hit;
   AEROMU_ASSIGN_OR_RETURN(InfluenceModel inf, InfluenceModel::Create(lattice));
-  auto e = std::make_shared<Entry>();
-  e->influence = std::make_shared<const InfluenceModel>(std::move(inf));
-  e->bytes = g.size() * sizeof(double) + e->influence->bytes();
-  e->geometry = g;
-  Insert(e);
-  return e->influence;
+  auto v = std::make_shared<const InfluenceModel>(std::move(inf));
+  Store(Kind::kInfluence, g, -1.0, v, v->bytes());
+  return v;
 }
 
 std::shared_ptr<const AicFactor> LatticeCache::Factor(const std::vector<double>& g, const InfluenceModel& influence,
                                                       double nu) {
-  if (auto e = Find(Kind::kFactor, g, nu)) return e->factor;
-  auto e = std::make_shared<Entry>();
-  e->kind = Kind::kFactor;
-  e->nu = nu;
-  e->factor = std::make_shared<const AicFactor>(influence.Aic(nu));
+  if (auto hit = Lookup<AicFactor>(Kind::kFactor, g, nu)) return hit;
+  auto v = std::make_shared<const AicFactor>(influence.Aic(nu));
   const auto n = static_cast<std::size_t>(influence.size());
-  e->bytes = g.size() * sizeof(double) + n * n * sizeof(std::complex<double>) + n * sizeof(int);
-  e->geometry = g;
-  Insert(e);
-  return e->factor;
+  Store(Kind::kFactor, g, nu, v, n * n * sizeof(std::complex<double>) + n * sizeof(int));
+  return v;
 }
 
 std::shared_ptr<const SteadyAicFactor> LatticeCache::SteadyFactor(const std::vector<double>& g,
-                                                                  const Eigen::MatrixXd& steady) {
-  if (auto e = Find(Kind::kSteadyFactor, g, 0.0)) return e->steady_factor;
-  auto e = std::make_shared<Entry>();
-  e->kind = Kind::kSteadyFactor;
-  e->nu = 0.0;
-  e->steady_factor = std::make_shared<const SteadyAicFactor>(steady);
-  e->bytes = g.size() * sizeof(double) + static_cast<std::size_t>(steady.size()) * sizeof(double) +
-             static_cast<std::size_t>(steady.rows()) * sizeof(int);
-  e->geometry = g;
-  Insert(e);
-  return e->steady_factor;
+                                                                  const std::function<Eigen::MatrixXd()>& steady) {
+  if (auto hit = Lookup<SteadyAicFactor>(Kind::kSteadyFactor, g, 0.0)) return hit;
+  auto v = std::make_shared<const SteadyAicFactor>(steady());
+  const auto n = static_cast<std::size_t>(v->rows());
+  Store(Kind::kSteadyFactor, g, 0.0, v, n * n * sizeof(double) + n * sizeof(int));
+  return v;
 }
 
 StatusOr<std::shared_ptr<const BorderedInfluence>> LatticeCache::Bordered(const std::vector<double>& g,
                                                                          const Lattice& lattice, int n) {
-  if (auto e = Find(Kind::kBordered, g, -1.0)) return e->bordered;
+  if (auto hit = Lookup<BorderedInfluence>(Kind::kBordered, g, -1.0)) return hit;
   const int N = static_cast<int>(lattice.boxes.size());
   if (n < 1 || n >= N) return InvalidArgument("doublet lattice: a bordered lattice needs 1 <= n < its boxes");
   const Lattice base = BaseLattice(lattice, n);
@@ -99,39 +97,24 @@ StatusOr<std::shared_ptr<const BorderedInfluence>> LatticeCache::Bordered(const 
   AEROMU_ASSIGN_OR_RETURN(b->base, Influence(b->base_key, base));
   AEROMU_ASSIGN_OR_RETURN(b->border_cols, InfluenceModel::CreateBlock(lattice, {0, N}, {n, N}));
   AEROMU_ASSIGN_OR_RETURN(b->border_rows, InfluenceModel::CreateBlock(lattice, {n, N}, {0, n}));
-  auto e = std::make_shared<Entry>();
-  e->kind = Kind::kBordered;
-  e->bordered = b;
-  e->bytes = g.size() * sizeof(double) + b->border_cols.bytes() + b->border_rows.bytes();
-  e->geometry = g;
-  Insert(e);
-  return e->bordered;
+  Store(Kind::kBordered, g, -1.0, b, b->border_cols.bytes() + b->border_rows.bytes());
+  return std::shared_ptr<const BorderedInfluence>(std::move(b));
 }
 
 std::shared_ptr<const BorderedFactor> LatticeCache::BorderedFactorAt(const std::vector<double>& g,
                                                                      const BorderedInfluence& b, double nu) {
-  if (auto e = Find(Kind::kBorderedFactor, g, nu)) return e->bordered_factor;
-  auto e = std::make_shared<Entry>();
-  e->kind = Kind::kBorderedFactor;
-  e->nu = nu;
-  e->bordered_factor = std::make_shared<const BorderedFactor>(Factor(b.base_key, *b.base, nu), b, nu);
-  e->bytes = g.size() * sizeof(double) + e->bordered_factor->bytes();
-  e->geometry = g;
-  Insert(e);
-  return e->bordered_factor;
+  if (auto hit = Lookup<BorderedFactor>(Kind::kBorderedFactor, g, nu)) return hit;
+  auto v = std::make_shared<const BorderedFactor>(Factor(b.base_key, *b.base, nu), b, nu);
+  Store(Kind::kBorderedFactor, g, nu, v, v->bytes());
+  return v;
 }
 
 std::shared_ptr<const Eigen::MatrixXcd> LatticeCache::DofForces(const std::vector<double>& g, double nu,
                                                                const std::function<Eigen::MatrixXcd()>& make) {
-  if (auto e = Find(Kind::kDofForces, g, nu)) return e->dof_forces;
-  auto e = std::make_shared<Entry>();
-  e->kind = Kind::kDofForces;
-  e->nu = nu;
-  e->dof_forces = std::make_shared<const Eigen::MatrixXcd>(make());
-  e->bytes = g.size() * sizeof(double) + static_cast<std::size_t>(e->dof_forces->size()) * sizeof(std::complex<double>);
-  e->geometry = g;
-  Insert(e);
-  return e->dof_forces;
+  if (auto hit = Lookup<Eigen::MatrixXcd>(Kind::kDofForces, g, nu)) return hit;
+  auto v = std::make_shared<const Eigen::MatrixXcd>(make());
+  Store(Kind::kDofForces, g, nu, v, static_cast<std::size_t>(v->size()) * sizeof(std::complex<double>));
+  return v;
 }
 
 std::size_t LatticeCache::bytes() const {

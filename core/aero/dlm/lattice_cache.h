@@ -39,8 +39,10 @@ class LatticeCache {
   /// The LU factors of influence.Aic(nu); `influence` must be Influence(key, ...)'s.
   std::shared_ptr<const AicFactor> Factor(const std::vector<double>& key, const InfluenceModel& influence, double nu);
 
-  /// The LU factors of the steady matrix D0 (`steady`, the lattice's SteadyAic()).
-  std::shared_ptr<const SteadyAicFactor> SteadyFactor(const std::vector<double>& key, const Eigen::MatrixXd& steady);
+  /// The LU factors of the steady matrix D0, which `steady` gives on a miss (the
+  /// lattice's SteadyAic(): a bordered lattice assembles it).
+  std::shared_ptr<const SteadyAicFactor> SteadyFactor(const std::vector<double>& key,
+                                                      const std::function<Eigen::MatrixXd()>& steady);
 
   /// A matrix of the lattice at nu that `make` computes on a miss (DlmWing's DOF-basis
   /// forces K(nu); `key` names the lattice and whatever else K depends on).
@@ -61,18 +63,21 @@ class LatticeCache {
  private:
   enum class Kind { kInfluence, kFactor, kSteadyFactor, kBordered, kBorderedFactor, kDofForces };
   struct Entry {
-    Kind kind = Kind::kInfluence;
+    Kind kind = Kind::kInfluence;  // says what `value` points to
     std::vector<double> geometry;  // the lattice, flattened: the key
     double nu = -1.0;              // of the factors
-    std::shared_ptr<const InfluenceModel> influence;
-    std::shared_ptr<const AicFactor> factor;
-    std::shared_ptr<const SteadyAicFactor> steady_factor;
-    std::shared_ptr<const BorderedInfluence> bordered;
-    std::shared_ptr<const BorderedFactor> bordered_factor;
-    std::shared_ptr<const Eigen::MatrixXcd> dof_forces;
+    std::shared_ptr<const void> value;
     std::size_t bytes = 0;
   };
   std::shared_ptr<const Entry> Find(Kind kind, const std::vector<double>& geometry, double nu);
+  template <typename T>
+  std::shared_ptr<const T> Lookup(Kind kind, const std::vector<double>& geometry, double nu) {
+    const std::shared_ptr<const Entry> e = Find(kind, geometry, nu);
+    return e ? std::static_pointer_cast<const T>(e->value) : nullptr;
+  }
+  /// Inserts `value` (of `kind`'s type) with its memory, `value_bytes` plus the key's.
+  void Store(Kind kind, const std::vector<double>& geometry, double nu, std::shared_ptr<const void> value,
+             std::size_t value_bytes);
   void Insert(std::shared_ptr<const Entry> e);
 
   const std::size_t max_bytes_;
