@@ -31,22 +31,9 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
   std::vector<double> lo, hi;
   prob.Bounds(&lo, &hi);
   // Starts: the spec's values (or the caller's), then a scan of each effect's first parameter.
-  std::vector<double> x0;
-  for (std::size_t e = 0; e < L.specs.size(); ++e)
-    for (std::size_t k = 0; k < L.specs[e].params.size(); ++k) {
-      const ParamSpec& p = L.specs[e].params[k];
-      double v = (e < o.start.size() && k < o.start[e].size()) ? o.start[e][k] : p.start;
-      x0.push_back(p.log ? std::log(v) : v);
-    }
-  for (int j = 0; j < L.n_modes; ++j)
-    x0.push_back(o.start_omega_factors.size() == L.n_modes ? o.start_omega_factors(j) : 1.0);
+  std::vector<double> x0 = prob.Point(o.start, o.start_omega_factors, o.start_correction);
   const bool warm = o.start_correction.c.rows() == L.correction_rows &&
                     o.start_correction.c.cols() == L.correction_cols;
-  for (int r = 0; r < L.correction_rows; ++r)
-    for (int j = 0; j < L.correction_cols; ++j) {
-      x0.push_back(warm ? o.start_correction.c(r, j).real() : 0.0);
-      x0.push_back(warm ? o.start_correction.c(r, j).imag() : 0.0);
-    }
   x0 = Clamp(x0, lo, hi);
   // The best start from x0 and the null effect, then a scan of the first parameter,
   // where the effect's size lives. The root springs are scanned together (a compliant
@@ -85,6 +72,8 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
         }
       }
     }
+    for (const FitOptions::Start& st : o.extra_starts)
+      cost_at(Clamp(prob.Point(st.values, st.omega_factors, st.correction), lo, hi));
     if (!o.start.empty()) return best;
     int k = 0;
     for (const EffectSpec& s : L.specs) {

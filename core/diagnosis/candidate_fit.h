@@ -50,6 +50,15 @@ struct FitOptions {
   /// so that a hypothesis that contains `none` starts no worse; empty = 1 and 0.
   Eigen::VectorXd start_omega_factors;
   AeroCorrection start_correction;
+  /// Further starts, each tried beside the above (effect values per effect in SpecFor
+  /// order, frequency factors, correction): e.g. a pair's score-test step
+  /// (partner_score.h), a point a local fit from the singles' values need not reach.
+  struct Start {
+    std::vector<std::vector<double>> values;
+    Eigen::VectorXd omega_factors;
+    AeroCorrection correction;
+  };
+  std::vector<Start> extra_starts;
 };
 
 struct FitResult {

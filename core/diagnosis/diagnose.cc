@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -9,6 +10,7 @@
 #include "core/aeroelastic/pk_method.h"
 #include "core/robust/mu_validation.h"
 #include "core/robust/uncertainty_model.h"
+#include "core/diagnosis/partner_score.h"
 
 namespace aeromu::diagnosis {
 
@@ -206,14 +208,48 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   };
   // Pairs of the best single with the runners-up that are not its FRF twin, started
   // from the singles' values.
+  std::map<std::string, PartnerScore> partner_scores;  // the score test's, per partner
+  std::string score_test_base;
   {
     std::vector<int> order;
     for (int i = 1; i < static_cast<int>(done.size()); ++i) order.push_back(i);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return score(done[a]) < score(done[b]); });
-    std::vector<std::pair<int, int>> pairs;
-    for (std::size_t k = 1; k < order.size() && static_cast<int>(pairs.size()) < o.pair_partners; ++k)
+    std::vector<int> partners;
+    for (std::size_t k = 1; k < order.size(); ++k)
       if (!FrfTwins(done[order[0]].hypothesis.effects[0], done[order[k]].hypothesis.effects[0]))
-        pairs.push_back({order[0], order[k]});
+        partners.push_back(order[k]);
+    // The partners in the order of the pair's score the score test predicts at the best
+    // single's optimum: the runner-up of the singles may be a look-alike of the best
+    // one, while the effect the best one masks ranks low alone (s78/c038: a latency with
+    // damping; the damping alone at chi2_eff 325, behind the servo's 23).
+    if (o.pair_partner_by_score && !order.empty() && static_cast<int>(partners.size()) > o.pair_partners) {
+      const FitResult& a = done[order[0]];
+      std::vector<double> predicted(partners.size(), std::numeric_limits<double>::infinity());
+      std::vector<std::optional<PartnerScore>> tested(partners.size());
+      ForEach(o.parallel_for, static_cast<int>(partners.size()), [&](int i) {
+        const FitResult& b = done[partners[i]];
+        const StatusOr<PartnerScore> ps = ScorePartner(fm, a, b.hypothesis.effects[0], warm);
+        if (!ps.ok()) return;
+        tested[i] = *ps;
+        // A partner whose step does not lower chi^2 keeps its singles' place, behind those that do.
+        if (!(ps->chi2_decrease > 0.0)) return;
+        const Hypothesis h{{a.hypothesis.effects[0], b.hypothesis.effects[0]}};
+        predicted[i] = std::log(std::max((a.chi2_train - ps->chi2_decrease + a.chi2_holdout) / n_all, o.chi2_floor)) +
+                       (a.n_params + b.n_params) * o.param_penalty + Threshold(o, h);
+      });
+      for (const auto& t : tested)
+        if (t) partner_scores[EffectName(t->partner)] = *t;
+      std::vector<int> by(partners.size());
+      for (std::size_t i = 0; i < by.size(); ++i) by[i] = static_cast<int>(i);
+      std::stable_sort(by.begin(), by.end(), [&](int x, int y) { return predicted[x] < predicted[y]; });
+      std::vector<int> sorted;
+      for (int i : by) sorted.push_back(partners[i]);
+      partners = std::move(sorted);
+      score_test_base = EffectName(a.hypothesis.effects[0]);
+    }
+    std::vector<std::pair<int, int>> pairs;
+    for (std::size_t k = 0; k < partners.size() && static_cast<int>(pairs.size()) < o.pair_partners; ++k)
+      pairs.push_back({order[0], partners[k]});
     std::vector<StatusOr<FitResult>> pf(pairs.size(), Status(StatusCode::kInternal, "not run"));
     ForEach(o.parallel_for, static_cast<int>(pairs.size()), [&](int i) {
       const FitResult& a = done[pairs[i].first];
@@ -224,6 +260,11 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
       fo.start_omega_factors = a.omega_factors;
       fo.start_correction = a.aero_correction;
       fo.start = {a.values[0], b.values[0]};
+      // And from the score test's step, which a local fit from these need not reach (a
+      // servo at its 400 Hz null has no slope in its frequency).
+      if (const auto it = partner_scores.find(EffectName(b.hypothesis.effects[0]));
+          it != partner_scores.end() && it->second.chi2_decrease > 0.0)
+        fo.extra_starts.push_back({it->second.values, it->second.omega_factors, it->second.aero_correction});
       pf[i] = FitHypothesis(fm, Hypothesis{{a.hypothesis.effects[0], b.hypothesis.effects[0]}}, fo);
     });
     for (std::size_t i = 0; i < pf.size(); ++i) {
@@ -293,6 +334,10 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     c.evidence.push_back("chi2_eff per point " + Fmt((f.chi2_train + f.chi2_holdout) / n_all) + " (none " +
                          Fmt(chi2_none) + "), score " + Fmt(S[i] - s_min, 3) + " above the best");
     c.evidence.push_back("held-out chi2 of the fit " + Fmt(c.held_out_chi2) + " (none " + Fmt(held_mean(done[0])) + ")");
+    if (const auto it = partner_scores.find(c.effect); it != partner_scores.end())
+      c.evidence.push_back("score test as the partner of " + score_test_base + ": training chi2 falls by " +
+                           Fmt(it->second.chi2_decrease) + " at the pair's first step (linearised " +
+                           Fmt(it->second.linear_prediction) + ")");
     const Signatures& g = res.signatures;
     const Effect* e = f.hypothesis.effects.empty() ? nullptr : &f.hypothesis.effects[0];
     if (e && (*e == Effect::kActuator || *e == Effect::kSensorDelay || *e == Effect::kFlapEffectiveness))

@@ -61,6 +61,28 @@ class HypothesisProblem {
   }
   int evaluations() const { return evaluations_; }
 
+  // The fit variables of physical effect values (per effect, SpecFor order; missing
+  // ones at the spec's start), frequency factors and correction (missing: 1 and 0).
+  std::vector<double> Point(const std::vector<std::vector<double>>& values, const Eigen::VectorXd& omega_factors,
+                            const AeroCorrection& correction) const {
+    std::vector<double> x;
+    for (std::size_t e = 0; e < layout_.specs.size(); ++e)
+      for (std::size_t k = 0; k < layout_.specs[e].params.size(); ++k) {
+        const ParamSpec& p = layout_.specs[e].params[k];
+        const double v = (e < values.size() && k < values[e].size()) ? values[e][k] : p.start;
+        x.push_back(p.log ? std::log(v) : v);
+      }
+    for (int j = 0; j < layout_.n_modes; ++j) x.push_back(omega_factors.size() == layout_.n_modes ? omega_factors(j) : 1.0);
+    const bool warm =
+        correction.c.rows() == layout_.correction_rows && correction.c.cols() == layout_.correction_cols;
+    for (int r = 0; r < layout_.correction_rows; ++r)
+      for (int j = 0; j < layout_.correction_cols; ++j) {
+        x.push_back(warm ? correction.c(r, j).real() : 0.0);
+        x.push_back(warm ? correction.c(r, j).imag() : 0.0);
+      }
+    return x;
+  }
+
   std::vector<std::vector<double>> Values(const double* x) const {
     std::vector<std::vector<double>> v;
     int k = 0;

@@ -173,6 +173,31 @@ TEST(Diagnose, APairEndsNoWorseThanItsBetterSingle) {
   EXPECT_LE(pair->chi2_train, single->chi2_train * (1.0 + 1e-3));
 }
 
+// The pair's partner is the one the score test at the best single's optimum asks
+// for (partner_score.h), not the singles' runner-up: with a latency and three times
+// the modal damping, the servo (the latency's twin) and the root springs rank above
+// the damping alone, which only the latency's residual shows (s78/c038).
+TEST(Diagnose, PairsTheLatencyWithTheDampingItMasks) {
+  aeroelastic::WingModel truth = Kth();
+  for (auto& s : truth.structure.sensors) s.delay_s = 0.012;
+  truth.structure.modal_damping = std::vector<double>(truth.structure.modes, 0.012);
+  DiagnosisOptions o = Options();
+  o.candidates = {Effect::kSensorDelay, Effect::kActuator, Effect::kStructuralDamping, Effect::kRootFlexibility,
+                  Effect::kWallBlockage};
+  const auto rows = Synthetic(truth, 0.95, 29, 13);
+  auto r = Diagnose(Kth(), rows, o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_EQ(r->effects.size(), 2u);
+  EXPECT_TRUE(r->effects[0] == "sensor_delay" || r->effects[0] == "actuator") << r->effects[0];
+  EXPECT_EQ(r->effects[1], "structural_damping");
+  EXPECT_LT(r->held_out_chi2.after, 1.3);
+  o.pair_partner_by_score = false;
+  auto old = Diagnose(Kth(), rows, o);
+  ASSERT_TRUE(old.ok()) << old.status().message();
+  // The previous rule, the singles' runner-up as the partner, misses the damping here.
+  for (const std::string& e : old->effects) EXPECT_NE(e, "structural_damping");
+}
+
 // An effect's own threshold delta_e acts on that effect alone: made prohibitive
 // for sensor_delay, the latency data are explained by its servo look-alike instead
 // (a pure delay is a servo's delay), and the hypothesis list still ranks
