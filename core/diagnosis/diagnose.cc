@@ -218,11 +218,16 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     for (std::size_t k = 1; k < order.size(); ++k)
       if (!FrfTwins(done[order[0]].hypothesis.effects[0], done[order[k]].hypothesis.effects[0]))
         partners.push_back(order[k]);
-    // The partners in the order of the pair's score the score test predicts at the best
-    // single's optimum: the runner-up of the singles may be a look-alike of the best
-    // one, while the effect the best one masks ranks low alone (s78/c038: a latency with
-    // damping; the damping alone at chi2_eff 325, behind the servo's 23).
-    if (o.pair_partner_by_score && !order.empty() && static_cast<int>(partners.size()) > o.pair_partners) {
+    std::vector<std::pair<int, int>> pairs;
+    int score_test_pair = -1;  // its index in `pairs`
+    for (std::size_t k = 0; k < partners.size() && static_cast<int>(pairs.size()) < o.pair_partners; ++k)
+      pairs.push_back({order[0], partners[k]});
+    // And with the partner the score test at the best single's optimum asks for, when it
+    // is not among those: the effect the best single masks ranks low alone (s78/c038: a
+    // latency with damping; the damping alone at chi2_eff 325, behind the servo's 23 and
+    // the root springs). The runners-up stay, since the test's one step cannot follow
+    // the effects that move the modes (s78/c039: a soft root shows no fall at its step).
+    if (o.pair_partner_by_score && !order.empty() && partners.size() > pairs.size()) {
       const FitResult& a = done[order[0]];
       std::vector<double> predicted(partners.size(), std::numeric_limits<double>::infinity());
       std::vector<std::optional<PartnerScore>> tested(partners.size());
@@ -231,7 +236,6 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
         const StatusOr<PartnerScore> ps = ScorePartner(fm, a, b.hypothesis.effects[0], warm);
         if (!ps.ok()) return;
         tested[i] = *ps;
-        // A partner whose step does not lower chi^2 keeps its singles' place, behind those that do.
         if (!(ps->chi2_decrease > 0.0)) return;
         const Hypothesis h{{a.hypothesis.effects[0], b.hypothesis.effects[0]}};
         predicted[i] = std::log(std::max((a.chi2_train - ps->chi2_decrease + a.chi2_holdout) / n_all, o.chi2_floor)) +
@@ -239,17 +243,16 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
       });
       for (const auto& t : tested)
         if (t) partner_scores[EffectName(t->partner)] = *t;
-      std::vector<int> by(partners.size());
-      for (std::size_t i = 0; i < by.size(); ++i) by[i] = static_cast<int>(i);
-      std::stable_sort(by.begin(), by.end(), [&](int x, int y) { return predicted[x] < predicted[y]; });
-      std::vector<int> sorted;
-      for (int i : by) sorted.push_back(partners[i]);
-      partners = std::move(sorted);
       score_test_base = EffectName(a.hypothesis.effects[0]);
+      const auto best = std::min_element(predicted.begin(), predicted.end());
+      const int pick = partners[best - predicted.begin()];
+      bool listed = false;
+      for (const auto& [x, y] : pairs) listed = listed || y == pick;
+      if (std::isfinite(*best) && !listed) {
+        pairs.push_back({order[0], pick});
+        score_test_pair = static_cast<int>(pairs.size()) - 1;
+      }
     }
-    std::vector<std::pair<int, int>> pairs;
-    for (std::size_t k = 0; k < partners.size() && static_cast<int>(pairs.size()) < o.pair_partners; ++k)
-      pairs.push_back({order[0], partners[k]});
     std::vector<StatusOr<FitResult>> pf(pairs.size(), Status(StatusCode::kInternal, "not run"));
     ForEach(o.parallel_for, static_cast<int>(pairs.size()), [&](int i) {
       const FitResult& a = done[pairs[i].first];
@@ -260,11 +263,14 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
       fo.start_omega_factors = a.omega_factors;
       fo.start_correction = a.aero_correction;
       fo.start = {a.values[0], b.values[0]};
-      // And from the score test's step, which a local fit from these need not reach (a
-      // servo at its 400 Hz null has no slope in its frequency).
-      if (const auto it = partner_scores.find(EffectName(b.hypothesis.effects[0]));
-          it != partner_scores.end() && it->second.chi2_decrease > 0.0)
-        fo.extra_starts.push_back({it->second.values, it->second.omega_factors, it->second.aero_correction});
+      // The score test's pair also from its step, which a local fit from these need not
+      // reach (a servo at its 400 Hz null has no slope in its frequency). Not the
+      // runner-up's: from a lower start its fit can end in a worse minimum (s78/c033, a
+      // flap loss with damping, lost its damping so; c028 and c034, plates, their mass).
+      if (i == score_test_pair) {
+        const PartnerScore& t = partner_scores.at(EffectName(b.hypothesis.effects[0]));
+        fo.extra_starts.push_back({t.values, t.omega_factors, t.aero_correction});
+      }
       pf[i] = FitHypothesis(fm, Hypothesis{{a.hypothesis.effects[0], b.hypothesis.effects[0]}}, fo);
     });
     for (std::size_t i = 0; i < pf.size(); ++i) {

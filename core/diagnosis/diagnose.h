@@ -44,8 +44,8 @@ struct DiagnosisOptions {
   FitOptions fit;
   std::vector<Effect> candidates = AllEffects();
   int pair_partners = 1;              ///< The best single is paired with this many runners-up (not its FrfTwins).
-  /// Order the runners-up by the score test at the best single's optimum
-  /// (partner_score.h), not by their own fits' scores.
+  /// Also pair the best single with the partner the score test at its optimum asks
+  /// for (partner_score.h), when that is not among the runners-up.
   bool pair_partner_by_score = true;
   // Frozen from the development suites (virtual tunnel, seeds 77, 78 and 79, 210 cases,
   // diagnosed on the doublet lattice; never the sealed seed 2026), docs/diagnosis.md

@@ -106,7 +106,7 @@ TEST(Diagnose, RecoversASensorDelayWithinItsInterval) {
   EXPECT_LT(r->held_out_chi2.after, 1.3);
   EXPECT_NEAR(r->updated_model.structure.sensors[0].delay_s, c->values[0], 1e-15);
   // Its runner-up is the servo, its FRF twin (a pure delay is a servo's delay); the
-  // pair is fitted with the next effect instead, since splitting one delay in two
+  // pairs are fitted with the next effects instead, since splitting one delay in two
   // cannot be identified (FrfTwins).
   std::vector<std::string> singles;
   int pairs = 0;
@@ -119,7 +119,9 @@ TEST(Diagnose, RecoversASensorDelayWithinItsInterval) {
     EXPECT_EQ(h.name.rfind("sensor_delay+", 0), 0u) << h.name;
     EXPECT_EQ(h.name.find("actuator"), std::string::npos) << h.name;
   }
-  EXPECT_EQ(pairs, 1);
+  // The runner-up's pair, and the score test's partner's when it differs.
+  EXPECT_GE(pairs, 1);
+  EXPECT_LE(pairs, 2);
   ASSERT_GE(singles.size(), 2u);
   EXPECT_EQ(singles[0], "sensor_delay");
   EXPECT_EQ(singles[1], "actuator");
