@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "core/aeroelastic/pk_method.h"
+#include "core/diagnosis/partner_score.h"
 #include "core/robust/mu_validation.h"
 #include "core/robust/uncertainty_model.h"
-#include "core/diagnosis/partner_score.h"
 
 namespace aeromu::diagnosis {
 
@@ -206,8 +206,8 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     return std::log(std::max((f.chi2_train + f.chi2_holdout) / n_all, o.chi2_floor)) + f.n_params * o.param_penalty +
            Threshold(o, f.hypothesis);
   };
-  // Pairs of the best single with the runners-up that are not its FRF twin, started
-  // from the singles' values.
+  // Pairs of the best single with the runners-up that are not its FRF twin and with the
+  // score test's partner, started from the singles' values.
   std::map<std::string, PartnerScore> partner_scores;  // the score test's, per partner
   std::string score_test_base;
   {
