@@ -210,6 +210,8 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   // score test's partner, started from the singles' values.
   std::map<std::string, PartnerScore> partner_scores;  // the score test's, per partner
   std::string score_test_base;
+  int score_test_done = -1;     // the score test's pair in `done`
+  double look_elsewhere = 0.0;  // its score's share for the choice of its partner
   {
     std::vector<int> order;
     for (int i = 1; i < static_cast<int>(done.size()); ++i) order.push_back(i);
@@ -251,6 +253,10 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
       if (std::isfinite(*best) && !listed) {
         pairs.push_back({order[0], pick});
         score_test_pair = static_cast<int>(pairs.size()) - 1;
+        // Its partner was picked among N by the residual: a prior of 1/N on it, so that
+        // the best of N look-alikes is not taken for evidence (s78: with it the pair's
+        // false partners lose, Brier 0.342 -> 0.324, and c038's damping stays).
+        look_elsewhere = std::log(static_cast<double>(partners.size())) / o.sharpness;
       }
     }
     std::vector<StatusOr<FitResult>> pf(pairs.size(), Status(StatusCode::kInternal, "not run"));
@@ -275,6 +281,7 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     });
     for (std::size_t i = 0; i < pf.size(); ++i) {
       if (pf[i].ok()) {
+        if (static_cast<int>(i) == score_test_pair) score_test_done = static_cast<int>(done.size());
         done.push_back(std::move(*pf[i]));
       } else {
         const Hypothesis h{{done[pairs[i].first].hypothesis.effects[0], done[pairs[i].second].hypothesis.effects[0]}};
@@ -283,7 +290,8 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     }
   }
   std::vector<double> S(done.size());
-  for (std::size_t i = 0; i < done.size(); ++i) S[i] = score(done[i]);
+  for (std::size_t i = 0; i < done.size(); ++i)
+    S[i] = score(done[i]) + (static_cast<int>(i) == score_test_done ? look_elsewhere : 0.0);
   std::vector<int> rank(done.size());
   for (std::size_t i = 0; i < rank.size(); ++i) rank[i] = static_cast<int>(i);
   std::sort(rank.begin(), rank.end(), [&](int a, int b) { return S[a] < S[b]; });
@@ -377,7 +385,7 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
                    [](const CandidateResult& a, const CandidateResult& b) { return a.probability > b.probability; });
   for (int i : rank)
     res.hypotheses.push_back({done[i].hypothesis.Name(), S[i], w[i], (done[i].chi2_train + done[i].chi2_holdout) / n_all,
-                              held_mean(done[i]), done[i].n_params});
+                              held_mean(done[i]), done[i].n_params, i == score_test_done ? look_elsewhere : 0.0});
 
   // The selected explanation and what it resembles.
   aeroelastic::WingModel updated = fm.nominal();  // the model in the diagnosis's theory

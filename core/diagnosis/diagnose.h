@@ -106,6 +106,8 @@ struct HypothesisSummary {
   std::string name;
   double score = 0.0, probability = 0.0, chi2_eff_per_point = 0.0, held_out_chi2 = 0.0;
   int params = 0;
+  /// Part of `score` for the choice of its partner among N by the score test: ln(N) / kappa.
+  double look_elsewhere = 0.0;
 };
 
 struct FlutterPoint {

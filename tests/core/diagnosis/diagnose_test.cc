@@ -193,6 +193,18 @@ TEST(Diagnose, PairsTheLatencyWithTheDampingItMasks) {
   EXPECT_TRUE(r->effects[0] == "sensor_delay" || r->effects[0] == "actuator") << r->effects[0];
   EXPECT_EQ(r->effects[1], "structural_damping");
   EXPECT_LT(r->held_out_chi2.after, 1.3);
+  // Its partner was picked by the score test among three (five candidates less the
+  // best and its twin): a prior of 1/3 on it, ln(3)/kappa in its score.
+  const std::string pair = r->effects[0] + "+structural_damping";
+  bool found = false;
+  for (const auto& h : r->hypotheses)
+    if (h.name == pair) {
+      found = true;
+      EXPECT_NEAR(h.look_elsewhere, std::log(3.0) / o.sharpness, 1e-12);
+    } else {
+      EXPECT_EQ(h.look_elsewhere, 0.0) << h.name;
+    }
+  EXPECT_TRUE(found) << pair;
   o.pair_partner_by_score = false;
   auto old = Diagnose(Kth(), rows, o);
   ASSERT_TRUE(old.ok()) << old.status().message();

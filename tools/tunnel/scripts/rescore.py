@@ -34,7 +34,7 @@ def decide(j):
     S = []
     for h in hyps:
         ef = [] if h['effects'] == 'none' else h['effects'].split('+')
-        S.append(math.log(max(h['chi2_eff_per_point'], 0.5)) + a.cp * h['params'] + sum(a.delta + EXTRA.get(e, 0) for e in ef))
+        S.append(math.log(max(h['chi2_eff_per_point'], 0.5)) + a.cp * h['params'] + h.get('look_elsewhere', 0) + sum(a.delta + EXTRA.get(e, 0) for e in ef))
     smin = min(S); ib = S.index(smin)
     chi_best = hyps[ib]['chi2_eff_per_point']
     chi_none = [h for h in hyps if h['effects'] == 'none'][0]['chi2_eff_per_point']
