@@ -255,7 +255,7 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
         score_test_pair = static_cast<int>(pairs.size()) - 1;
         // Its partner was picked among N by the residual: a prior of 1/N on it, so that
         // the best of N look-alikes is not taken for evidence (s78: with it the pair's
-        // false partners lose, Brier 0.342 -> 0.324, and c038's damping stays).
+        // false partners lose, Brier 0.342 -> 0.323, and c038's damping stays).
         look_elsewhere = std::log(static_cast<double>(partners.size())) / o.sharpness;
       }
     }
