@@ -229,7 +229,7 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     // latency with damping; the damping alone at chi2_eff 325, behind the servo's 23 and
     // the root springs). The runners-up stay, since the test's one step cannot follow
     // the effects that move the modes (s78/c039: a soft root shows no fall at its step).
-    if (o.pair_partner_by_score && !order.empty() && partners.size() > pairs.size()) {
+    if (o.pair_partner_by_score && partners.size() > pairs.size()) {
       const FitResult& a = done[order[0]];
       std::vector<double> predicted(partners.size(), std::numeric_limits<double>::infinity());
       std::vector<std::optional<PartnerScore>> tested(partners.size());

@@ -268,21 +268,26 @@ class FdCost : public ceres::CostFunction {
     mutable_parameter_block_sizes()->push_back(p.layout().size());
   }
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    const int n = p_.layout().size(), m = num_residuals();
+    const int n = p_.layout().size();
     std::vector<double> x(parameters[0], parameters[0] + n);
     const bool want = jacobians && jacobians[0];
     // The nuisance columns analytically, with the residuals; the effect columns by
     // forward differences (a rebuild each for effects that change modes or tables).
     if (!p_.Residuals(x.data(), residuals, want ? jacobians[0] : nullptr)) return false;
-    if (!want) return true;
+    return !want || EffectColumns(x, residuals, 0, p_.layout().n_effect, jacobians[0]);
+  }
+  // Columns [first, first + count) of the row-major Jacobian at x by forward
+  // differences inside the bounds, r0 being the residuals at x.
+  bool EffectColumns(const std::vector<double>& x, const double* r0, int first, int count, double* jacobian) const {
+    const int n = p_.layout().size(), m = num_residuals();
     std::vector<double> r(m);
-    for (int k = 0; k < p_.layout().n_effect; ++k) {
+    for (int k = first; k < first + count; ++k) {
       double h = 1e-4 * std::max(1.0, std::abs(x[k]));
       if (x[k] + h > hi_[k]) h = -h;
       std::vector<double> xp = x;
       xp[k] += h;
       if (!p_.Residuals(xp.data(), r.data())) return false;
-      for (int i = 0; i < m; ++i) jacobians[0][i * n + k] = (r[i] - residuals[i]) / h;
+      for (int i = 0; i < m; ++i) jacobian[i * n + k] = (r[i] - r0[i]) / h;
     }
     return true;
   }

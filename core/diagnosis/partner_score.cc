@@ -60,16 +60,10 @@ StatusOr<PartnerScore> ScorePartner(const ForwardModel& fm, const FitResult& bas
   std::vector<double> r0(m), J(static_cast<std::size_t>(m) * n, 0.0), r(m), r2(m);
   if (!prob.Residuals(x.data(), r0.data(), J.data()))
     return Status(StatusCode::kNumericalIssue, "ScorePartner: the pair " + h.Name() + " fails at the single's optimum");
+  // The single's own columns: tangents, as in its fit.
+  if (!internal::FdCost(prob, lo, hi).EffectColumns(x, r0.data(), 0, p0, J.data()))
+    return Status(StatusCode::kNumericalIssue, "ScorePartner: " + h.Name());
   RowMajor Jm = Eigen::Map<RowMajor>(J.data(), m, n);
-  // The single's own columns: tangents, as in its fit (FdCost).
-  for (int k = 0; k < p0; ++k) {
-    double step = 1e-4 * std::max(1.0, std::abs(x[k]));
-    if (x[k] + step > hi[k]) step = -step;
-    std::vector<double> xp = x;
-    xp[k] += step;
-    if (!prob.Residuals(xp.data(), r.data())) return Status(StatusCode::kNumericalIssue, "ScorePartner: " + h.Name());
-    for (int i = 0; i < m; ++i) Jm(i, k) = (r[i] - r0[i]) / step;
-  }
   // The partner's columns: secants over a typical step from the null, inward.
   Eigen::VectorXd dlo(np), dhi(np);
   for (int j = 0; j < np; ++j) {
