@@ -5,44 +5,22 @@
 // short p-k range and a few alpha_required points. For tests only.
 #pragma once
 
-#include <complex>
-#include <random>
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
-#include "core/aeroelastic/frequency_response.h"
-#include "core/aeroelastic/wing_system.h"
 #include "core/diagnosis/diagnose.h"
 #include "jobs/job.h"
 #include "tests/common/kth_jobs.h"
+#include "tests/common/synthetic_frf.h"
 
 namespace aeromu::testing {
 
 inline std::vector<io::MeasuredFrfRow> SmallDiagnosisRows() {
   aeroelastic::WingModel truth = KthModel();
   for (auto& s : truth.structure.sensors) s.delay_s = 0.008;
-  auto ws = aeroelastic::BuildWingSystem(truth, "", nullptr, {});
-  EXPECT_TRUE(ws.ok()) << ws.status();
-  if (!ws.ok()) return {};
   std::vector<double> f;
   for (int i = 0; i <= 12; ++i) f.push_back(2.0 + i);
-  std::mt19937 rng(5);
-  std::normal_distribution<double> n01;
-  std::vector<io::MeasuredFrfRow> rows;
-  for (double u : {6.0, 9.0, 12.0}) {
-    auto frf = aeroelastic::ComputeFrf(ws->system, u, f);
-    EXPECT_TRUE(frf.ok()) << frf.status();
-    if (!frf.ok()) return {};
-    for (int s = 0; s < frf->g.rows(); ++s)
-      for (std::size_t i = 0; i < f.size(); ++i) {
-        const std::complex<double> g = frf->g(s, static_cast<Eigen::Index>(i));
-        const double e = diagnosis::BendatPiersolSigma(g, 0.95, 29) / std::sqrt(2.0);
-        rows.push_back({u, f[i], frf->sensor_names[s], g.real() + e * n01(rng), g.imag() + e * n01(rng), 0.95});
-      }
-  }
-  return rows;
+  return SyntheticFrfRows(truth, {6.0, 9.0, 12.0}, f, 0.95, 29, 5);
 }
 
 inline const std::vector<std::string>& SmallDiagnosisCandidates() {

@@ -4,39 +4,22 @@
 // actual fit for a small partner (the score and likelihood-ratio statistics agree
 // for local alternatives, Buse 1982), and without a partner it finds only noise.
 #include <cmath>
-#include <random>
 
 #include <gtest/gtest.h>
 
-#include "core/aeroelastic/frequency_response.h"
-#include "core/aeroelastic/wing_system.h"
 #include "core/diagnosis/diagnose.h"
 #include "core/diagnosis/partner_score.h"
 #include "tests/common/kth_model.h"
+#include "tests/common/synthetic_frf.h"
 
 namespace aeromu::diagnosis {
 namespace {
 
 // FRFs of `truth` at 6/9/12/14 m/s, 1-14 Hz every 0.25 Hz, noise of coherence 0.95, 29 averages.
 std::vector<io::MeasuredFrfRow> Rows(const aeroelastic::WingModel& truth, unsigned seed) {
-  auto ws = aeroelastic::BuildWingSystem(truth, "", nullptr, {});
-  EXPECT_TRUE(ws.ok()) << ws.status();
   std::vector<double> f;
   for (double x = 1.0; x <= 14.0 + 1e-9; x += 0.25) f.push_back(x);
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n01;
-  std::vector<io::MeasuredFrfRow> rows;
-  for (double u : {6.0, 9.0, 12.0, 14.0}) {
-    auto frf = aeroelastic::ComputeFrf(ws->system, u, f);
-    EXPECT_TRUE(frf.ok()) << frf.status();
-    for (int s = 0; s < frf->g.rows(); ++s)
-      for (std::size_t i = 0; i < f.size(); ++i) {
-        const std::complex<double> g = frf->g(s, static_cast<Eigen::Index>(i));
-        const double e = BendatPiersolSigma(g, 0.95, 29) / std::sqrt(2.0);
-        rows.push_back({u, f[i], frf->sensor_names[s], g.real() + e * n01(rng), g.imag() + e * n01(rng), 0.95});
-      }
-  }
-  return rows;
+  return testing::SyntheticFrfRows(truth, {6.0, 9.0, 12.0, 14.0}, f, 0.95, 29, seed);
 }
 
 DiagnosisOptions Options() {
