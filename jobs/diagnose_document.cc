@@ -172,6 +172,14 @@ json Detail(const DiagnosisResult& r) {
                      {"phase_linear_in_f_s", X(s.phase_linear_in_f_s)},
                      {"magnitude_db_rms", X(s.magnitude_db_rms)},
                      {"phase_deg_rms", X(s.phase_deg_rms)}};
+  json groups = json::array();
+  for (const auto& g : r.mu_val_groups.groups)
+    groups.push_back({{"group", g.group}, {"uncertainty", g.uncertainty}, {"alpha_required", X(g.alpha_required)},
+                      {"alpha_required_lower_bound", X(g.alpha_required_lower_bound)},
+                      {"critical_speed_m_s", X(g.critical_speed_m_s)},
+                      {"critical_frequency_hz", X(g.critical_frequency_hz)},
+                      {"critical_sensor_row", g.critical_sensor_row}, {"error", g.error}});
+  d["mu_val_groups"] = {{"points", r.mu_val_groups.points}, {"groups", std::move(groups)}};
   json cand = json::array();
   for (const auto& c : r.candidates)
     cand.push_back({{"effect", c.effect}, {"probability", X(c.probability)}, {"param_names", c.param_names},
@@ -251,6 +259,29 @@ DiagnosisResult ReadDetail(const json& d, diagnosis::DataSet data) {
   const std::string sw = w + ".signatures";
   r.signatures = {D(s, "k_collapse", sw),          D(s, "omega_collapse", sw), D(s, "common_output_factor", sw),
                   D(s, "phase_linear_in_f_s", sw), D(s, "magnitude_db_rms", sw), D(s, "phase_deg_rms", sw)};
+  // Absent in documents of builds before the localisation: none.
+  if (d.contains("mu_val_groups")) {
+    const json& mg = At(d, "mu_val_groups", w);
+    const std::string mw = w + ".mu_val_groups";
+    r.mu_val_groups.points = I(mg, "points", mw);
+    const json& groups = A(mg, "groups", mw);
+    for (std::size_t i = 0; i < groups.size(); ++i) {
+      const std::string gw = Item(mw, "groups", i);
+      const json& g = groups[i];
+      diagnosis::MuValGroup x;
+      x.group = S(g, "group", gw);
+      x.uncertainty = S(g, "uncertainty", gw);
+      x.alpha_required = D(g, "alpha_required", gw);
+      x.alpha_required_lower_bound = D(g, "alpha_required_lower_bound", gw);
+      x.critical_speed_m_s = D(g, "critical_speed_m_s", gw);
+      x.critical_frequency_hz = D(g, "critical_frequency_hz", gw);
+      x.critical_sensor_row = I(g, "critical_sensor_row", gw);
+      if (x.critical_sensor_row < -1 || x.critical_sensor_row >= static_cast<int>(r.data.sensor_names.size()))
+        throw Bad{gw + ".critical_sensor_row: not a sensor of the data set"};
+      x.error = S(g, "error", gw);
+      r.mu_val_groups.groups.push_back(std::move(x));
+    }
+  }
   const json& cand = A(d, "candidates", w);
   for (std::size_t i = 0; i < cand.size(); ++i) {
     const std::string cw = Item(w, "candidates", i);
@@ -342,8 +373,19 @@ json DiagnosisJson(const diagnosis::DiagnosisResult& r) {
                      {"data_damping", Num(p.data_damping)}, {"model_peak_hz", Num(p.fit_model_hz)},
                      {"model_peak_damping", Num(p.fit_model_damping)}});
   const auto& s = r.signatures;
+  json groups = json::array();
+  for (const auto& g : r.mu_val_groups.groups) {
+    json x = {{"group", g.group}, {"uncertainty", g.uncertainty}, {"alpha_required", Num(g.alpha_required)},
+              {"alpha_required_lower_bound", Num(g.alpha_required_lower_bound)}};
+    if (g.critical_sensor_row >= 0)
+      x["critical"] = {{"speed_m_s", g.critical_speed_m_s}, {"frequency_hz", g.critical_frequency_hz},
+                       {"sensor", d.sensor_names[g.critical_sensor_row]}};
+    if (!g.error.empty()) x["error"] = g.error;
+    groups.push_back(std::move(x));
+  }
   j["where"] = {{"cells", cells},
                 {"poles", poles},
+                {"mu_val_groups", {{"points", r.mu_val_groups.points}, {"groups", groups}}},
                 {"signatures",
                  {{"k_collapse", s.k_collapse},
                   {"omega_collapse", s.omega_collapse},

@@ -254,6 +254,20 @@ Status WriteReport(const std::string& dir, const diagnosis::DiagnosisResult& r, 
   for (std::size_t i = 0; i < std::min<std::size_t>(10, cells.size()); ++i)
     md << "| " << cells[i].speed_m_s << " | " << r.data.sensor_names[cells[i].sensor_row] << " | " << cells[i].f_lo_hz
        << "-" << cells[i].f_hi_hz << " | " << cells[i].chi2 << " | " << cells[i].frac << " |\n";
+  if (!r.mu_val_groups.groups.empty()) {
+    md << "\nmu_val per uncertainty-block group (Eq. (13), nominal model, " << r.mu_val_groups.points
+       << " points: each speed x sensor x band's worst): the alpha one group alone needs; the smallest is where the "
+          "aerodynamic model can absorb the gap, and none modest means the gap is not aerodynamic.\n\n"
+          "| group | coefficients | alpha_required | critical point |\n|---|---|---|---|\n";
+    for (const auto& g : r.mu_val_groups.groups) {
+      md << "| " << g.group << " | " << g.uncertainty << " | " << g.alpha_required << " | ";
+      if (!g.error.empty()) md << g.error;
+      else if (g.critical_sensor_row >= 0)
+        md << g.critical_speed_m_s << " m/s, " << g.critical_frequency_hz << " Hz, "
+           << r.data.sensor_names[g.critical_sensor_row];
+      md << " |\n";
+    }
+  }
   std::ofstream(root / "diagnosis.json") << j.dump(2) << "\n";
   if (!md) return Status(StatusCode::kInternal, "--report " + dir + ": writing report.md failed");
   return Status::Ok();

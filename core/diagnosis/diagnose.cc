@@ -67,6 +67,11 @@ FlutterPoint Flutter(const aeroelastic::AeroelasticSystem& s, const std::vector<
   return fp;
 }
 
+// The lifting line's circulation terms (an end plate adds one).
+int NumCirculationTerms(const aeroelastic::WingModel& m) {
+  return m.aero.terms + (m.aero.end_plate_height_m > 0.0 ? 1 : 0);
+}
+
 // alpha_required of Eq. (13) (paper's uncertainty, alpha = 1) on a thinned set of held-out points.
 std::optional<double> AlphaRequired(const aeroelastic::AeroelasticSystem& s, const aeroelastic::WingModel& m,
                                     const DataSet& d, int max_points) {
@@ -80,8 +85,7 @@ std::optional<double> AlphaRequired(const aeroelastic::AeroelasticSystem& s, con
     if (d.held_out[p.speed] && (k++ % stride) == 0)
       pts.push_back({d.speeds_m_s[p.speed], d.frequency_hz[p.speed][p.line], p.sensor_row, p.g, p.coherence});
   if (pts.empty()) return std::nullopt;
-  const int N = m.aero.terms + (m.aero.end_plate_height_m > 0.0 ? 1 : 0);
-  auto unc = robust::ParseUncertainty("paper", s.num_modes(), N);
+  auto unc = robust::ParseUncertainty("paper", s.num_modes(), NumCirculationTerms(m));
   if (!unc.ok()) return std::nullopt;
   // Without circulation coefficients (dlm, strip): the paper's modes, method-independent.
   if (!s.decomposition) unc->structure = robust::UncertaintyStructure::kModalParticipation;
@@ -425,17 +429,30 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   std::vector<double> speeds = o.flutter_speeds_m_s;
   if (speeds.empty())
     for (double u = 0.5 * d.speeds_m_s.front(); u <= 3.0 * d.speeds_m_s.back() + 1e-9; u += 0.25) speeds.push_back(u);
-  // The four before/after figures are independent: on the fits' workers.
+  // WHERE by mu_val per block group (the nominal model; its points need the FRF at the lines).
+  std::vector<UncertaintyGroup> groups;
+  std::vector<robust::MeasuredFrf> group_points;
+  if (o.mu_val_points_per_cell > 0) {
+    groups = UncertaintyGroups(nominal, NumCirculationTerms(fm.nominal()));
+    group_points = LocalisationPoints(d, res.model_before, windowed, o.mu_val_points_per_cell);
+  }
+  const robust::MuValOptions group_options = LocalisationOptions(
+      d.noise_source == "coherence" ? d.averages : 0, static_cast<int>(d.points.size()));
+  std::vector<MuValGroup> tested(groups.size());
+  // The four before/after figures and the groups are independent: on the fits' workers.
   std::optional<double> ab, aa;
-  ForEach(o.parallel_for, 4, [&](int i) {
+  ForEach(o.parallel_for, 4 + static_cast<int>(groups.size()), [&](int i) {
     switch (i) {
       case 0: res.flutter_before = Flutter(nominal, speeds); break;
       case 1: res.flutter_after = Flutter(after.system, speeds); break;
       case 2: ab = AlphaRequired(nominal, fm.nominal(), d, o.alpha_points); break;
-      default: aa = AlphaRequired(after.system, updated, d, o.alpha_points); break;
+      case 3: aa = AlphaRequired(after.system, updated, d, o.alpha_points); break;
+      default: tested[i - 4] = TestGroup(nominal, groups[i - 4], group_points, group_options);
     }
   });
   if (ab && aa) res.alpha_required = BeforeAfter{*ab, *aa};
+  res.mu_val_groups.points = static_cast<int>(group_points.size());
+  res.mu_val_groups.groups = std::move(tested);
   return res;
 }
 

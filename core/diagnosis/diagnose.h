@@ -28,6 +28,7 @@
 
 #include "core/aero/aero_table.h"
 #include "core/diagnosis/candidate_fit.h"
+#include "core/diagnosis/mu_localisation.h"
 #include "core/diagnosis/where.h"
 
 namespace aeromu::diagnosis {
@@ -79,6 +80,8 @@ struct DiagnosisOptions {
   /// p-k speeds for the flutter point before/after (empty = 0.5 u_min .. 3 u_max, step 0.25).
   std::vector<double> flutter_speeds_m_s;
   int alpha_points = 24;  ///< Held-out points for alpha_required (0 = skip it).
+  /// Points per speed, sensor and band for mu_val per uncertainty-block group (mu_localisation.h; 0 = skip it).
+  int mu_val_points_per_cell = 1;
   aero::ParallelFor parallel_for;  ///< Runs the candidate fits (empty = serial).
 };
 
@@ -127,6 +130,7 @@ struct DiagnosisResult {
   std::vector<Cell> cells;
   std::vector<PoleComparison> poles;
   Signatures signatures;
+  MuLocalisation mu_val_groups;  ///< Eq. (13) per uncertainty-block group, on the nominal model.
   // WHICH
   std::vector<CandidateResult> candidates;     ///< Best first, probabilities sum to 1.
   std::vector<HypothesisSummary> hypotheses;   ///< Every fit, pairs included, best first.

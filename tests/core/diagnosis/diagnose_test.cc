@@ -81,6 +81,14 @@ TEST(Diagnose, NoEffectSaysNoneAndHeldOutChi2IsAboutOne) {
   // 145 lines x 4 sensors held out: E = 1, sd of the mean ~ 1/sqrt(580) = 0.04.
   EXPECT_NEAR(r->held_out_chi2.before, 1.0, 0.15);
   EXPECT_DOUBLE_EQ(r->held_out_chi2.after, r->held_out_chi2.before);
+  // The noise alone needs no aerodynamic uncertainty: each cell's worst point lies within
+  // its coherence's noise bound (95 % over all 2320 points together).
+  ASSERT_EQ(r->mu_val_groups.groups.size(), static_cast<std::size_t>(m.structure.modes + 2));
+  EXPECT_EQ(r->mu_val_groups.points, static_cast<int>(r->cells.size()));
+  for (const auto& g : r->mu_val_groups.groups) {
+    EXPECT_TRUE(g.error.empty()) << g.group << ": " << g.error;
+    EXPECT_EQ(g.alpha_required, 0.0) << g.group;
+  }
   double total = 0.0;
   for (const auto& c : r->candidates) total += c.probability;
   EXPECT_NEAR(total, 1.0, 1e-9);
