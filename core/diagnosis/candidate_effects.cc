@@ -41,6 +41,15 @@ double MeanChord(const aeroelastic::WingModel& m) {
   return m.structure.stations.empty() ? 0.3 : c / static_cast<double>(m.structure.stations.size());
 }
 
+// The beam's own mass, the integral of the stations' mass per length (linear between
+// them, as SectionAt) [kg]; 4.5 kg (the lab wing's) without stations.
+double BeamMass(const aeroelastic::WingModel& m) {
+  const auto& st = m.structure.stations;
+  double M = 0.0;
+  for (std::size_t i = 1; i < st.size(); ++i) M += 0.5 * (st[i - 1].mass + st[i].mass) * (st[i].y - st[i - 1].y);
+  return M > 0.0 ? M : 4.5;
+}
+
 // EI/L or GJ/L of the root station (N m/rad); 30 N m/rad (the lab wing's EI/L) when
 // the model has no stations, which validation rejects anyway.
 double RootStiffnessScale(const aeroelastic::WingModel& m, double structure::Station::*stiffness) {
@@ -53,7 +62,7 @@ double RootStiffnessScale(const aeroelastic::WingModel& m, double structure::Sta
 }  // namespace
 
 EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
-  const double L = model.structure.semispan, c = MeanChord(model);
+  const double L = model.structure.semispan, c = MeanChord(model), M = BeamMass(model);
   EffectSpec s{e, {}, false, ""};
   switch (e) {
     case Effect::kEndPlates:
@@ -90,13 +99,17 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
       }
       s.signature = "peak heights and widths change per mode, peak frequencies stay";
       break;
-    case Effect::kAddedMass:
-      s.params = {{"mass_kg", 0.002, 0.4, 0.03, true, 0.002},
+    case Effect::kAddedMass: {
+      // From a cable clip (2 g) to a ballast (0.4 kg), widened in proportion for a beam
+      // heavier than 4.7 kg (to 8.5 % of its mass) or lighter than 4.4 kg (to 0.045 %).
+      const double lo = std::min(0.002, 4.5e-4 * M), hi = std::max(0.4, 0.085 * M);
+      s.params = {{"mass_kg", lo, hi, std::min(std::max(0.03, 6.5e-3 * M), hi), true, lo},
                   {"y_m", 0.3 * L, L, 0.8 * L, false, 0.8 * L},
                   {"x_m", 0.0, c, 0.5 * c, false, 0.5 * c}};
       s.rebuilds = true;
       s.signature = "in-vacuum frequencies lower at every speed (a function of omega)";
       break;
+    }
     case Effect::kRootFlexibility: {
       // In units of the root section's own stiffness over the span (k L / EI = 1 is a
       // spring as compliant as the whole beam): from half that to a clamp (3e4), the

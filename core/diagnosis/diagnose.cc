@@ -427,8 +427,11 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   AEROMU_RETURN_IF_ERROR(fm.Predict(after.system, {}, all, &wa));
   res.held_out_chi2_windowed = {Metrics(d, windowed).chi2, Metrics(d, wa).chi2};
   std::vector<double> speeds = o.flutter_speeds_m_s;
-  if (speeds.empty())
-    for (double u = 0.5 * d.speeds_m_s.front(); u <= 3.0 * d.speeds_m_s.back() + 1e-9; u += 0.25) speeds.push_back(u);
+  if (speeds.empty()) {
+    // 157 speeds whatever the tunnel's scale (every 0.25 m/s from 3 to 42 m/s for 6-14 m/s data).
+    const double u0 = 0.5 * d.speeds_m_s.front(), u1 = 3.0 * d.speeds_m_s.back();
+    for (int i = 0; i <= 156; ++i) speeds.push_back(u0 + (u1 - u0) * i / 156.0);
+  }
   // WHERE by mu_val per block group (the nominal model; its points need the FRF at the lines).
   std::vector<UncertaintyGroup> groups;
   std::vector<robust::MeasuredFrf> group_points;

@@ -77,7 +77,7 @@ struct DiagnosisOptions {
   double unexplained_chi2 = 2.0;      ///< chi^2_eff / n left by the best fix above this ...
   double unexplained_share = 0.2;     ///< ... and above this share of the nominal one: `unexplained`.
   std::optional<MeasuredFlutter> measured_flutter;
-  /// p-k speeds for the flutter point before/after (empty = 0.5 u_min .. 3 u_max, step 0.25).
+  /// p-k speeds for the flutter point before/after (empty = 157 evenly from 0.5 u_min to 3 u_max).
   std::vector<double> flutter_speeds_m_s;
   int alpha_points = 24;  ///< Held-out points for alpha_required (0 = skip it).
   /// Points per speed, sensor and band for mu_val per uncertainty-block group (mu_localisation.h; 0 = skip it).

@@ -16,7 +16,7 @@ std::vector<double> BandEdges(const DataSet& data) {
     hi = std::max(hi, f.back());
   }
   std::vector<double> e = {lo};
-  for (double x : {2.0, 4.0, 6.0, 8.0, 11.0, 15.0, 20.0, 30.0, 50.0})
+  for (double x : {2.0, 4.0, 6.0, 8.0, 11.0, 15.0, 20.0, 30.0, 50.0, 80.0, 120.0, 200.0, 300.0, 500.0})
     if (x > lo * 1.05 && x < hi * 0.95) e.push_back(x);
   e.push_back(hi * (1.0 + 1e-9));
   return e;
