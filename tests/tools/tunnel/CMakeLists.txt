@@ -22,5 +22,12 @@ if(AEROMU_BUILD_TESTS)
       --out ${CMAKE_BINARY_DIR}/tunnel-blind-ci --aeromu $<TARGET_FILE:aeromu>
       --model ${PROJECT_SOURCE_DIR}/models/kth-labwing.toml)
   set_tests_properties(tunnel_blind_ci PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200 LABELS integration)
+  # The same set on a second lab wing (shorter, stiffer, part-span flap, three sensors,
+  # flutter at 31 m/s): nothing of the diagnosis may be the KTH wing's.
+  add_test(NAME tunnel_blind_ci_other_wing
+    COMMAND aeromu-tunnel blind --set ci --seed 1 --speeds 10,15,20,25 --holdout 25
+      --out ${CMAKE_BINARY_DIR}/tunnel-blind-ci-other-wing --aeromu $<TARGET_FILE:aeromu>
+      --model ${PROJECT_SOURCE_DIR}/tests/data/other-labwing.toml)
+  set_tests_properties(tunnel_blind_ci_other_wing PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 1200 LABELS integration)
 endif()
 aeromu_test(NAME tunnel_cases_test SOURCES cases_test.cc DEPS aeromu::tunnel_cases aeromu::io)
