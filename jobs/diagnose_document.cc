@@ -191,7 +191,8 @@ json Detail(const DiagnosisResult& r) {
   for (const auto& h : r.hypotheses)
     hyp.push_back({{"name", h.name}, {"score", X(h.score)}, {"probability", X(h.probability)},
                    {"chi2_eff_per_point", X(h.chi2_eff_per_point)}, {"held_out_chi2", X(h.held_out_chi2)},
-                   {"params", h.params}, {"look_elsewhere", X(h.look_elsewhere)}});
+                   {"params", h.params}, {"look_elsewhere", X(h.look_elsewhere)},
+                   {"flutter_evidence", X(h.flutter_evidence)}, {"flutter_speed_m_s", X(h.flutter_speed_m_s)}});
   d["hypotheses"] = std::move(hyp);
   d["effects"] = r.effects;
   d["confounded_with"] = r.confounded_with;
@@ -306,7 +307,7 @@ DiagnosisResult ReadDetail(const json& d, diagnosis::DataSet data) {
     const json& h = hyp[i];
     r.hypotheses.push_back({S(h, "name", hw), D(h, "score", hw), D(h, "probability", hw),
                             D(h, "chi2_eff_per_point", hw), D(h, "held_out_chi2", hw), I(h, "params", hw),
-                            D(h, "look_elsewhere", hw)});
+                            D(h, "look_elsewhere", hw), D(h, "flutter_evidence", hw), D(h, "flutter_speed_m_s", hw)});
   }
   r.effects = GetStrings(d, "effects", w);
   r.confounded_with = GetStrings(d, "confounded_with", w);
@@ -406,10 +407,15 @@ json DiagnosisJson(const diagnosis::DiagnosisResult& r) {
   }
   j["candidates"] = cand;
   json hyp = json::array();
-  for (const auto& h : r.hypotheses)
+  for (const auto& h : r.hypotheses) {
     hyp.push_back({{"effects", h.name}, {"score", Num(h.score)}, {"probability", h.probability},
                    {"chi2_eff_per_point", Num(h.chi2_eff_per_point)}, {"held_out_chi2", Num(h.held_out_chi2)},
                    {"params", h.params}, {"look_elsewhere", Num(h.look_elsewhere)}});
+    if (r.measured_flutter) {
+      hyp.back()["flutter_evidence"] = Num(h.flutter_evidence);
+      hyp.back()["flutter_speed_m_s"] = Num(h.flutter_speed_m_s);
+    }
+  }
   j["hypotheses"] = hyp;
   j["diagnosis"] = {{"effects", r.effects}, {"confounded_with", r.confounded_with}};
   j["failed_fits"] = FailedFitsJson(r.failed_fits);

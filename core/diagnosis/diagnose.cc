@@ -293,9 +293,37 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
       }
     }
   }
+  std::vector<double> speeds = o.flutter_speeds_m_s;
+  if (speeds.empty()) {
+    // 157 speeds whatever the tunnel's scale (every 0.25 m/s from 3 to 42 m/s for 6-14 m/s data).
+    const double u0 = 0.5 * d.speeds_m_s.front(), u1 = 3.0 * d.speeds_m_s.back();
+    for (int i = 0; i <= 156; ++i) speeds.push_back(u0 + (u1 - u0) * i / 156.0);
+  }
+  // A measured flutter point scores every hypothesis's written model on its flutter speed
+  // (a Gaussian in ln V, in the units of s: kappa s is a log-likelihood).
+  std::vector<double> flutter_term(done.size(), 0.0), flutter_speed(done.size(), 0.0);
+  if (o.measured_flutter && o.flutter_speed_sigma > 0.0) {
+    ForEach(o.parallel_for, static_cast<int>(done.size()), [&](int i) {
+      flutter_speed[i] = std::nan("");
+      StatusOr<aeroelastic::WingModel> m =
+          i == 0 ? StatusOr<aeroelastic::WingModel>(fm.nominal()) : fm.ModelWith(done[i].hypothesis, done[i].values);
+      if (!m.ok()) return;
+      StatusOr<aeroelastic::WingSystem> ws = fm.Build(*m);
+      if (!ws.ok()) return;
+      const FlutterPoint fp = Flutter(ws->system, speeds);
+      if (fp.found) flutter_speed[i] = fp.speed_m_s;
+    });
+    const double v_m = o.measured_flutter->speed_m_s, sig = o.flutter_speed_sigma;
+    for (std::size_t i = 0; i < done.size(); ++i) {
+      // None in range: at least past its end.
+      const double v = std::isfinite(flutter_speed[i]) ? flutter_speed[i] : std::max(speeds.back(), v_m);
+      const double l = std::log(v / v_m);
+      flutter_term[i] = l * l / (2.0 * sig * sig) / o.sharpness;
+    }
+  }
   std::vector<double> S(done.size());
   for (std::size_t i = 0; i < done.size(); ++i)
-    S[i] = score(done[i]) + (static_cast<int>(i) == score_test_done ? look_elsewhere : 0.0);
+    S[i] = score(done[i]) + (static_cast<int>(i) == score_test_done ? look_elsewhere : 0.0) + flutter_term[i];
   std::vector<int> rank(done.size());
   for (std::size_t i = 0; i < rank.size(); ++i) rank[i] = static_cast<int>(i);
   std::sort(rank.begin(), rank.end(), [&](int a, int b) { return S[a] < S[b]; });
@@ -352,6 +380,11 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     c.evidence.push_back("chi2_eff per point " + Fmt((f.chi2_train + f.chi2_holdout) / n_all) + " (none " +
                          Fmt(chi2_none) + "), score " + Fmt(S[i] - s_min, 3) + " above the best");
     c.evidence.push_back("held-out chi2 of the fit " + Fmt(c.held_out_chi2) + " (none " + Fmt(held_mean(done[0])) + ")");
+    if (o.measured_flutter && o.flutter_speed_sigma > 0.0)
+      c.evidence.push_back("its written model flutters at " +
+                           (std::isfinite(flutter_speed[i]) ? Fmt(flutter_speed[i]) + " m/s" : std::string("no speed in range")) +
+                           " against the measured " + Fmt(o.measured_flutter->speed_m_s) + " m/s (score +" +
+                           Fmt(flutter_term[i], 3) + ")");
     if (const auto it = partner_scores.find(c.effect); it != partner_scores.end())
       c.evidence.push_back("score test as the partner of " + score_test_base + ": training chi2 falls by " +
                            Fmt(it->second.chi2_decrease) + " at the pair's first step (linearised " +
@@ -389,7 +422,8 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
                    [](const CandidateResult& a, const CandidateResult& b) { return a.probability > b.probability; });
   for (int i : rank)
     res.hypotheses.push_back({done[i].hypothesis.Name(), S[i], w[i], (done[i].chi2_train + done[i].chi2_holdout) / n_all,
-                              held_mean(done[i]), done[i].n_params, i == score_test_done ? look_elsewhere : 0.0});
+                              held_mean(done[i]), done[i].n_params, i == score_test_done ? look_elsewhere : 0.0,
+                              flutter_term[i], flutter_speed[i]});
 
   // The selected explanation and what it resembles.
   aeroelastic::WingModel updated = fm.nominal();  // the model in the diagnosis's theory
@@ -426,12 +460,6 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   std::vector<std::complex<double>> wa;
   AEROMU_RETURN_IF_ERROR(fm.Predict(after.system, {}, all, &wa));
   res.held_out_chi2_windowed = {Metrics(d, windowed).chi2, Metrics(d, wa).chi2};
-  std::vector<double> speeds = o.flutter_speeds_m_s;
-  if (speeds.empty()) {
-    // 157 speeds whatever the tunnel's scale (every 0.25 m/s from 3 to 42 m/s for 6-14 m/s data).
-    const double u0 = 0.5 * d.speeds_m_s.front(), u1 = 3.0 * d.speeds_m_s.back();
-    for (int i = 0; i <= 156; ++i) speeds.push_back(u0 + (u1 - u0) * i / 156.0);
-  }
   // WHERE by mu_val per block group (the nominal model; its points need the FRF at the lines).
   std::vector<UncertaintyGroup> groups;
   std::vector<robust::MeasuredFrf> group_points;

@@ -77,6 +77,11 @@ struct DiagnosisOptions {
   double unexplained_chi2 = 2.0;      ///< chi^2_eff / n left by the best fix above this ...
   double unexplained_share = 0.2;     ///< ... and above this share of the nominal one: `unexplained`.
   std::optional<MeasuredFlutter> measured_flutter;
+  /// With a measured flutter point, each hypothesis's written model is also scored on its
+  /// flutter speed: ln(V_h / V_measured)^2 / (2 sigma^2) / kappa joins s, sigma this
+  /// relative 1-sigma error of model and measurement together (the development suites'
+  /// written models of the right effect: rms 1.1 %, at most 3 %).
+  double flutter_speed_sigma = 0.015;
   /// p-k speeds for the flutter point before/after (empty = 157 evenly from 0.5 u_min to 3 u_max).
   std::vector<double> flutter_speeds_m_s;
   int alpha_points = 24;  ///< Held-out points for alpha_required (0 = skip it).
@@ -111,6 +116,9 @@ struct HypothesisSummary {
   int params = 0;
   /// Part of `score` for the choice of its partner among N by the score test: ln(N) / kappa.
   double look_elsewhere = 0.0;
+  /// Part of `score` for the measured flutter point (0 without one), and the hypothesis's
+  /// written model's flutter speed [m/s] (0 without a measured point; NaN if none in range).
+  double flutter_evidence = 0.0, flutter_speed_m_s = 0.0;
 };
 
 struct FlutterPoint {
@@ -143,6 +151,11 @@ struct DiagnosisResult {
   BeforeAfter held_out_chi2_windowed;  ///< With the H1 window model of the fits.
   FlutterPoint flutter_before, flutter_after;
   std::optional<MeasuredFlutter> measured_flutter;
+  /// With a measured flutter point, each hypothesis's written model is also scored on its
+  /// flutter speed: ln(V_h / V_measured)^2 / (2 sigma^2) / kappa joins s, sigma this
+  /// relative 1-sigma error of model and measurement together (the development suites'
+  /// written models of the right effect: rms 1.1 %, at most 3 %).
+  double flutter_speed_sigma = 0.015;
   std::optional<BeforeAfter> alpha_required;
   std::vector<std::complex<double>> model_before, model_after;  ///< At every data point.
   std::vector<std::complex<double>> fit_before, fit_after;      ///< The fits' predictions (window, nuisance).

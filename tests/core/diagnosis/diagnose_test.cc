@@ -3,6 +3,7 @@
 // docs/diagnosis.md): the fit recovers the parameter within its interval, a
 // zero-effect case says `none`, and the held-out chi^2 of the right model is
 // about 1 (chi^2 with 2 n degrees of freedom over n complex points).
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -92,6 +93,45 @@ TEST(Diagnose, NoEffectSaysNoneAndHeldOutChi2IsAboutOne) {
   double total = 0.0;
   for (const auto& c : r->candidates) total += c.probability;
   EXPECT_NEAR(total, 1.0, 1e-9);
+}
+
+// A measured flutter point scores each hypothesis's written model on its flutter speed:
+// ln(V / V_measured)^2 / (2 sigma^2) / kappa on top of the FRF score, nothing else changed.
+TEST(Diagnose, AMeasuredFlutterPointScoresEachWrittenModelsFlutterSpeed) {
+  const aeroelastic::WingModel m = Kth();
+  DiagnosisOptions o = Options();
+  o.alpha_points = 0;
+  o.mu_val_points_per_cell = 0;
+  auto setup = SetUpDiagnosis(m, Synthetic(m, 0.95, 29, 7), o);
+  ASSERT_TRUE(setup.ok()) << setup.status();
+  auto none = FitNone(*setup, o);
+  ASSERT_TRUE(none.ok()) << none.status();
+  SingleFits singles = FitSingles(*setup, *none, o, 0, o.candidates.size());
+  std::vector<FitResult> fits = {*none};
+  fits.insert(fits.end(), singles.fits.begin(), singles.fits.end());
+  auto without = ConcludeDiagnosis(*setup, fits, o);
+  ASSERT_TRUE(without.ok()) << without.status();
+  // Measured 10 % below the nominal's flutter speed: `none` pays (ln 0.9)^2 / (2 0.015^2) / 24 = 1.028.
+  ASSERT_TRUE(without->flutter_before.found);
+  const double v_m = 0.9 * without->flutter_before.speed_m_s;
+  o.measured_flutter = MeasuredFlutter{v_m, without->flutter_before.frequency_hz, "onset"};
+  auto with = ConcludeDiagnosis(*setup, fits, o);
+  ASSERT_TRUE(with.ok()) << with.status();
+  ASSERT_EQ(with->hypotheses.size(), without->hypotheses.size());
+  for (const auto& h : with->hypotheses) {
+    const auto it = std::find_if(without->hypotheses.begin(), without->hypotheses.end(),
+                                 [&](const HypothesisSummary& x) { return x.name == h.name; });
+    ASSERT_NE(it, without->hypotheses.end()) << h.name;
+    EXPECT_EQ(it->flutter_evidence, 0.0);
+    EXPECT_NEAR(h.score - it->score, h.flutter_evidence, 1e-12) << h.name;
+    ASSERT_TRUE(std::isfinite(h.flutter_speed_m_s)) << h.name;
+    const double l = std::log(h.flutter_speed_m_s / v_m);
+    EXPECT_NEAR(h.flutter_evidence, l * l / (2.0 * 0.015 * 0.015) / 24.0, 1e-12) << h.name;
+    if (h.name == "none") {
+      EXPECT_NEAR(h.flutter_speed_m_s, without->flutter_before.speed_m_s, 1e-12);
+      EXPECT_NEAR(h.flutter_evidence, std::log(0.9) * std::log(0.9) / (2.0 * 0.015 * 0.015) / 24.0, 1e-12);  // 1.028
+    }
+  }
 }
 
 TEST(Diagnose, RecoversASensorDelayWithinItsInterval) {

@@ -26,7 +26,7 @@ def decide(hyps, P):
     S = []
     for h in hyps:
         ef = [] if h['effects'] == 'none' else h['effects'].split('+')
-        S.append(math.log(max(h['chi2_eff_per_point'], 0.5)) + 0.01 * h['params'] + h.get('look_elsewhere', 0) + sum(P['d0'] + P.get(e, 0) for e in ef))
+        S.append(math.log(max(h['chi2_eff_per_point'], 0.5)) + 0.01 * h['params'] + h.get('look_elsewhere', 0) + h.get('flutter_evidence', 0) + sum(P['d0'] + P.get(e, 0) for e in ef))
     smin = min(S); ib = S.index(smin)
     cb = hyps[ib]['chi2_eff_per_point']; cn = [h for h in hyps if h['effects'] == 'none'][0]['chi2_eff_per_point']
     une = cb > P['uc'] and cb > P['us'] * cn

@@ -3,7 +3,8 @@
 thread each, keeping each case's JSON (RUNS/<id>.json); cases already done are skipped.
 
     diagnose_suite.py AEROMU MODEL SUITE RUNS [extra diagnose options...]
-Environment: JOBS (default 2), CASES (comma list, default all).
+Environment: JOBS (default 2), CASES (comma list, default all), FLUTTER=1 (pass each case's
+flutter.json as the measured flutter point).
 """
 import json, os, subprocess, sys, time
 from concurrent.futures import ThreadPoolExecutor
@@ -17,6 +18,13 @@ if os.environ.get('CASES'):
 os.makedirs(out, exist_ok=True)
 
 
+def flutter(case):
+    # FLUTTER=1: with each case's measured flutter point (cases/ID/flutter.json).
+    if os.environ.get('FLUTTER') != '1':
+        return []
+    return ['--flutter', os.path.join(suite, 'cases', case, 'flutter.json')]
+
+
 def run(case):
     path = os.path.join(out, case + '.json')
     if os.path.exists(path) and os.path.getsize(path) > 0:
@@ -25,7 +33,7 @@ def run(case):
     r = subprocess.run([aeromu, 'diagnose', model, '--data', os.path.join(suite, 'cases', case, 'frf.csv'),
                         '--averages', str(manifest['averages']),
                         '--holdout', ','.join(str(h) for h in manifest['holdout_m_s']),
-                        '--json', '--threads', '1'] + extra, capture_output=True, text=True, timeout=1800)
+                        '--json', '--threads', '1'] + extra + flutter(case), capture_output=True, text=True, timeout=1800)
     with open(path if r.returncode == 0 else os.path.join(out, case + '.err'), 'w') as f:
         f.write(r.stdout if r.returncode == 0 else r.stderr)
     return case, r.returncode, time.time() - t

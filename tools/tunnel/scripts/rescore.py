@@ -4,7 +4,12 @@ harness's definitions (top-1/top-3, Brier, S*, flutter before/after); with --del
 re-ranks the stored hypotheses under other knobs (s = ln chi2_eff + cp p + sum(delta +
 extra_e); P ~ exp(-kappa (s - s_min)); the `unexplained` rule), without refitting.
 
-    rescore.py SUITE RUNS [-v] [--delta D --kappa K --uchi2 U --ushare S --extra e=x,...]
+    rescore.py SUITE RUNS [-v] [--delta D --kappa K --uchi2 U --ushare S --extra e=x,...] [--no-flutter]
+
+Runs made with a measured flutter point (diagnose_suite.py with FLUTTER=1) carry each
+hypothesis's flutter evidence and written-model flutter speed; re-ranked, the "after" flutter
+speed is the selected hypothesis's, and --no-flutter drops the evidence (the FRF-only ranking
+of the same fits).
 """
 import json, glob, math, sys, os, argparse
 from collections import Counter, defaultdict
@@ -15,6 +20,7 @@ ap.add_argument('--cp', type=float, default=0.01)
 ap.add_argument('--uchi2', type=float); ap.add_argument('--ushare', type=float)
 ap.add_argument('-v', action='store_true')
 ap.add_argument('--extra', default='')
+ap.add_argument('--no-flutter', action='store_true')
 a = ap.parse_args()
 EXTRA = {kv.split('=')[0]: float(kv.split('=')[1]) for kv in a.extra.split(',') if kv}
 recs = []
@@ -34,7 +40,7 @@ def decide(j):
     S = []
     for h in hyps:
         ef = [] if h['effects'] == 'none' else h['effects'].split('+')
-        S.append(math.log(max(h['chi2_eff_per_point'], 0.5)) + a.cp * h['params'] + h.get('look_elsewhere', 0) + sum(a.delta + EXTRA.get(e, 0) for e in ef))
+        S.append(math.log(max(h['chi2_eff_per_point'], 0.5)) + a.cp * h['params'] + h.get('look_elsewhere', 0) + (0 if a.no_flutter else h.get('flutter_evidence', 0)) + sum(a.delta + EXTRA.get(e, 0) for e in ef))
     smin = min(S); ib = S.index(smin)
     chi_best = hyps[ib]['chi2_eff_per_point']
     chi_none = [h for h in hyps if h['effects'] == 'none'][0]['chi2_eff_per_point']
@@ -48,6 +54,9 @@ def decide(j):
         for e in ef: probs[e] += x / tot / len(ef)
     if une: sel = ['unexplained']
     else: sel = hyps[ib]['effects'].split('+')
+    # The written model's flutter speed, when the run has each hypothesis's.
+    written = [h for h in hyps if h['effects'] == 'none'][0] if une else hyps[ib]
+    decide.flutter = written.get('flutter_speed_m_s')
     rank = list(sel)
     for e, p in sorted(probs.items(), key=lambda kv: -kv[1]):
         if e not in rank: rank.append(e)
@@ -79,6 +88,10 @@ for cid, s, j in recs:
     fl = j['shrinkage'].get('flutter', {})
     if not tf or not fl.get('before') or not fl.get('after'): continue
     vb, va, vt = fl['before']['speed_m_s'], fl['after']['speed_m_s'], tf['speed_m_s']
+    if a.delta is not None:
+        decide.flutter = None
+        decide(j)
+        if decide.flutter: va = decide.flutter
     eb.append(abs(vb - vt) / vt); ea.append(abs(va - vt) / vt)
     if t0 and abs(vt - t0['speed_m_s']) / t0['speed_m_s'] > 0.02:
         moved += 1; closer += abs(va - vt) < abs(vb - vt)
