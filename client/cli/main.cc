@@ -402,7 +402,7 @@ int main(int argc, char** argv) {
                        "Measured FRFs (CSV: speed_m_s, frequency_hz, sensor, re, im[, coherence])")->required();
   diagnose->add_option("--averages", diag.averages, "Welch averages behind the coherence")->check(CLI::Range(1, 1000000));
   diagnose->add_option("--holdout", diag.holdout, "Airspeeds kept out of every fit, comma list [m/s]");
-  diagnose->add_option("--flutter", diag.flutter, "Measured flutter point(s): {\"flutter\":[{\"speed_m_s\",\"frequency_hz\",\"kind\"}]}");
+  diagnose->add_option("--flutter", diag.flutter, "Measured flutter point: {\"flutter\":[{\"speed_m_s\",\"frequency_hz\",\"kind\"}]}, the first; also scores each hypothesis's written model on its flutter speed");
   diagnose->add_option("--theory", diag.theory, "Aerodynamic theory of the fits and of the written model: strip | lifting-line | dlm (default dlm, whatever the model says)");
   diagnose->add_flag("--json", diag.json, "Print the result as JSON");
   diagnose->add_option("--write-model", diag.write_model, "Write the model with the selected effect(s) as TOML");
