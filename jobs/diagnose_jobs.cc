@@ -83,6 +83,8 @@ Status CheckDiagnose(const JobRequest& r) {
       return InvalidArgument("diagnosis.measured_flutter_kind: " + std::to_string(s.measured_flutter_kind.size()) +
                              " bytes exceed the limit of 64");
   }
+  if (!(std::isfinite(s.flutter_speed_sigma) && s.flutter_speed_sigma >= 0.0 && s.flutter_speed_sigma <= 1.0))
+    return InvalidValue("diagnosis.flutter_speed_sigma", s.flutter_speed_sigma, "must be in [0, 1] (0: not evidence)");
   if (s.alpha_points < 0 || s.alpha_points > kMaxAlphaPoints)
     return InvalidArgument("diagnosis.alpha_points = " + std::to_string(s.alpha_points) + ": must be 0.." +
                            std::to_string(kMaxAlphaPoints));
@@ -304,6 +306,7 @@ StatusOr<diagnosis::DiagnosisOptions> DiagnosisOptionsFor(const JobRequest& r) {
   if (s.measured_flutter_speed_m_s)
     o.measured_flutter = diagnosis::MeasuredFlutter{*s.measured_flutter_speed_m_s, s.measured_flutter_frequency_hz,
                                                     s.measured_flutter_kind};
+  o.flutter_speed_sigma = s.flutter_speed_sigma;
   o.flutter_speeds_m_s = r.speeds_m_s;
   o.alpha_points = s.alpha_points;
   return o;

@@ -132,6 +132,9 @@ struct DiagnosisSpec {
   std::optional<double> measured_flutter_speed_m_s;
   double measured_flutter_frequency_hz = 0.0;
   std::string measured_flutter_kind = "onset";
+  /// Relative 1-sigma of the flutter evidence (diagnosis::DiagnosisOptions::flutter_speed_sigma),
+  /// 0..1; 0: the measured point is quoted only.
+  double flutter_speed_sigma = 0.015;
   int alpha_points = 24;  ///< Held-out points for alpha_required, 0..kMaxAlphaPoints (0: skip it).
   std::string data_source = "data";  ///< The data file's name in error messages.
   /// A chunk of a split diagnosis: the document of the `none` fit and the

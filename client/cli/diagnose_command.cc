@@ -115,6 +115,7 @@ Status RunDiagnose(const DiagnoseArgs& a, std::ostream& out, std::ostream& err) 
     d.measured_flutter_speed_m_s = m.speed_m_s;
     d.measured_flutter_frequency_hz = m.frequency_hz;
     d.measured_flutter_kind = m.kind;
+    d.flutter_speed_sigma = a.flutter_sigma;
   }
   if (!a.report.empty()) AEROMU_RETURN_IF_ERROR(CheckReportDir(a.report));
   WhereArgs where = a.where;

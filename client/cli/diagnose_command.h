@@ -25,6 +25,7 @@ struct DiagnoseArgs {
   std::string window = "hann";
   std::string aero_correction = "per-mode";
   int aero_correction_degree = 1;
+  double flutter_sigma = 0.015;  ///< --flutter-sigma: relative, 0 = the flutter point quoted only
   bool aero_correction_motion_only = false;
   int threads = 2;             ///< Workers of the embedded executor (servers have their own).
   std::string candidates;      ///< comma list of effect names; "" = every effect

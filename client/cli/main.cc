@@ -403,6 +403,9 @@ int main(int argc, char** argv) {
   diagnose->add_option("--averages", diag.averages, "Welch averages behind the coherence")->check(CLI::Range(1, 1000000));
   diagnose->add_option("--holdout", diag.holdout, "Airspeeds kept out of every fit, comma list [m/s]");
   diagnose->add_option("--flutter", diag.flutter, "Measured flutter point: {\"flutter\":[{\"speed_m_s\",\"frequency_hz\",\"kind\"}]}, the first; also scores each hypothesis's written model on its flutter speed");
+  diagnose->add_option("--flutter-sigma", diag.flutter_sigma,
+                       "Relative 1-sigma of the measured flutter point as evidence, model and measurement together "
+                       "(default 0.015; 0: quoted only)");
   diagnose->add_option("--theory", diag.theory, "Aerodynamic theory of the fits and of the written model: strip | lifting-line | dlm (default dlm, whatever the model says)");
   diagnose->add_flag("--json", diag.json, "Print the result as JSON");
   diagnose->add_option("--write-model", diag.write_model, "Write the model with the selected effect(s) as TOML");

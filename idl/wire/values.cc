@@ -415,6 +415,8 @@ Status PutDiagnosis(const jobs::DiagnosisSpec& d, aeromu_JobRequest& c, CSample<
   AEROMU_RETURN_IF_ERROR(PutString("JobRequest.diagnosis.data_source", BoundedText(d.data_source, kMaxSourceLength),
                                    c.diagnosis_data_source));
   c.diagnosis_fits_only = d.fits_only;
+  c.diagnosis_flutter_speed_sigma = d.flutter_speed_sigma;
+  c.diagnosis_flutter_not_evidence = d.flutter_speed_sigma == 0.0;
   return Status::Ok();
 }
 
@@ -435,6 +437,9 @@ StatusOr<jobs::DiagnosisSpec> GetDiagnosis(const aeromu_JobRequest& c) {
   d.alpha_points = c.diagnosis_alpha_points;
   d.data_source = GetString(c.diagnosis_data_source);
   d.fits_only = c.diagnosis_fits_only;
+  d.flutter_speed_sigma = c.diagnosis_flutter_not_evidence ? 0.0
+                          : c.diagnosis_flutter_speed_sigma == 0.0 ? jobs::DiagnosisSpec{}.flutter_speed_sigma
+                                                                   : c.diagnosis_flutter_speed_sigma;
   return d;
 }
 

@@ -102,6 +102,7 @@ void ExpectSame(const JobRequestValue& va, const JobRequestValue& vb) {
   EXPECT_EQ(p.alpha_points, q.alpha_points);
   EXPECT_EQ(p.data_source, q.data_source);
   EXPECT_EQ(p.fits_only, q.fits_only);
+  EXPECT_TRUE(SameBits(p.flutter_speed_sigma, q.flutter_speed_sigma));
 }
 
 void ExpectSame(const JobResultValue& a, const JobResultValue& b) {
@@ -177,7 +178,26 @@ JobRequestValue TypicalRequest() {
   j.diagnosis.alpha_points = 7;
   j.diagnosis.data_source = "data/ünï tunnel.csv";
   j.diagnosis.fits_only = true;
+  j.diagnosis.flutter_speed_sigma = 0.03;
   return v;
+}
+
+// 0 (the flutter point not evidence) travels as its own flag: a 0 on the wire without
+// it is an older client's, which gets the default.
+TEST(WireValues, FlutterSigmaZeroIsNotEvidenceNotTheDefault) {
+  JobRequestValue v = TypicalRequest();
+  v.job.diagnosis.flutter_speed_sigma = 0.0;
+  EXPECT_EQ(RoundTrip(v).job.diagnosis.flutter_speed_sigma, 0.0);
+  v.job.diagnosis.flutter_speed_sigma = jobs::DiagnosisSpec{}.flutter_speed_sigma;
+  EXPECT_EQ(RoundTrip(v).job.diagnosis.flutter_speed_sigma, 0.015);
+  // An older client's sample lacks both members: they read as zero and false.
+  CSample<aeromu_JobRequest> c;
+  ASSERT_TRUE(ToC(v, &c).ok());
+  c.c().diagnosis_flutter_speed_sigma = 0.0;
+  c.c().diagnosis_flutter_not_evidence = false;
+  StatusOr<JobRequestValue> back = FromC(c.c());
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ(back->job.diagnosis.flutter_speed_sigma, 0.015);
 }
 
 TEST(WireValues, JobRequestTypicalRoundTripPreservesNanBits) {

@@ -324,6 +324,8 @@ TEST(DiagnoseJob, BadRequestsNameTheFieldAndTheValue) {
       {[](JobRequest& r) { r.diagnosis.measured_flutter_speed_m_s = std::nan(""); },
        "diagnosis.measured_flutter_speed_m_s = nan"},
       {[](JobRequest& r) { r.diagnosis.alpha_points = -1; }, "diagnosis.alpha_points = -1: must be 0..100000"},
+      {[](JobRequest& r) { r.diagnosis.flutter_speed_sigma = -0.01; },
+       "diagnosis.flutter_speed_sigma = -0.01: must be in [0, 1] (0: not evidence)"},
       {[](JobRequest& r) { r.measured.clear(); }, "diagnose: measured: no data points"},
       {[](JobRequest& r) { r.sensors = {"y1"}; }, "diagnose: sensors: not used"},
       {[](JobRequest& r) { r.speeds_m_s = {10.0, 0.0}; }, "speeds_m_s (flutter)[1] = 0: must be > 0"},
