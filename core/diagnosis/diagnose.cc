@@ -301,17 +301,22 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   }
   // A measured flutter point scores every hypothesis's written model on its flutter speed
   // (a Gaussian in ln V, in the units of s: kappa s is a log-likelihood).
+  // The written models' flutter points are kept for "before" and "after" below.
   std::vector<double> flutter_term(done.size(), 0.0), flutter_speed(done.size(), 0.0);
+  std::vector<std::optional<FlutterPoint>> flutter_of(done.size());
   if (o.measured_flutter && o.flutter_speed_sigma > 0.0) {
     ForEach(o.parallel_for, static_cast<int>(done.size()), [&](int i) {
       flutter_speed[i] = std::nan("");
-      StatusOr<aeroelastic::WingModel> m =
-          i == 0 ? StatusOr<aeroelastic::WingModel>(fm.nominal()) : fm.ModelWith(done[i].hypothesis, done[i].values);
-      if (!m.ok()) return;
-      StatusOr<aeroelastic::WingSystem> ws = fm.Build(*m);
-      if (!ws.ok()) return;
-      const FlutterPoint fp = Flutter(ws->system, speeds);
-      if (fp.found) flutter_speed[i] = fp.speed_m_s;
+      if (i == 0) {
+        flutter_of[0] = Flutter(nominal, speeds);
+      } else {
+        StatusOr<aeroelastic::WingModel> m = fm.ModelWith(done[i].hypothesis, done[i].values);
+        if (!m.ok()) return;
+        StatusOr<aeroelastic::WingSystem> ws = fm.Build(*m);
+        if (!ws.ok()) return;
+        flutter_of[i] = Flutter(ws->system, speeds);
+      }
+      if (flutter_of[i]->found) flutter_speed[i] = flutter_of[i]->speed_m_s;
     });
     const double v_m = o.measured_flutter->speed_m_s, sig = o.flutter_speed_sigma;
     for (std::size_t i = 0; i < done.size(); ++i) {
@@ -448,6 +453,7 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
 
   // HOW FAR: the written model exactly (rebuilt), its FRF at the lines.
   AEROMU_ASSIGN_OR_RETURN(const aeroelastic::WingSystem after, fm.Build(updated));
+  const std::size_t written = unexplained ? 0 : static_cast<std::size_t>(rank[0]);  // `updated`'s hypothesis
   AEROMU_RETURN_IF_ERROR(fm.Predict(nominal, {}, all, &res.model_before, false));
   AEROMU_RETURN_IF_ERROR(fm.Predict(after.system, {}, all, &res.model_after, false));
   res.fit_before = done[0].prediction;
@@ -474,8 +480,8 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   std::optional<double> ab, aa;
   ForEach(o.parallel_for, 4 + static_cast<int>(groups.size()), [&](int i) {
     switch (i) {
-      case 0: res.flutter_before = Flutter(nominal, speeds); break;
-      case 1: res.flutter_after = Flutter(after.system, speeds); break;
+      case 0: res.flutter_before = flutter_of[0] ? *flutter_of[0] : Flutter(nominal, speeds); break;
+      case 1: res.flutter_after = flutter_of[written] ? *flutter_of[written] : Flutter(after.system, speeds); break;
       case 2: ab = AlphaRequired(nominal, fm.nominal(), d, o.alpha_points); break;
       case 3: aa = AlphaRequired(after.system, updated, d, o.alpha_points); break;
       default: tested[i - 4] = TestGroup(nominal, groups[i - 4], group_points, group_options);
