@@ -196,6 +196,7 @@ json Detail(const DiagnosisResult& r) {
   d["hypotheses"] = std::move(hyp);
   d["effects"] = r.effects;
   d["confounded_with"] = r.confounded_with;
+  d["written_effects"] = r.written_effects;
   d["failed_fits"] = FailedFitsJson(r.failed_fits);
   d["updated_model_toml"] = io::WriteModel(r.updated_model);
   d["held_out_chi2"] = BeforeAfterJson(r.held_out_chi2);
@@ -311,6 +312,11 @@ DiagnosisResult ReadDetail(const json& d, diagnosis::DataSet data) {
   }
   r.effects = GetStrings(d, "effects", w);
   r.confounded_with = GetStrings(d, "confounded_with", w);
+  // An older server's document: its written model carried the selected effects only.
+  if (d.contains("written_effects"))
+    r.written_effects = GetStrings(d, "written_effects", w);
+  else if (r.effects != std::vector<std::string>{"none"} && r.effects != std::vector<std::string>{"unexplained"})
+    r.written_effects = r.effects;
   r.failed_fits = GetFailedFits(d, "failed_fits", w);
   StatusOr<aeroelastic::WingModel> m = io::ParseModel(S(d, "updated_model_toml", w), "diagnosis result");
   if (!m.ok()) throw Bad{w + ".updated_model_toml: " + m.status().message()};
@@ -417,7 +423,8 @@ json DiagnosisJson(const diagnosis::DiagnosisResult& r) {
     }
   }
   j["hypotheses"] = hyp;
-  j["diagnosis"] = {{"effects", r.effects}, {"confounded_with", r.confounded_with}};
+  j["diagnosis"] = {{"effects", r.effects}, {"confounded_with", r.confounded_with},
+                    {"written_effects", r.written_effects}};
   j["failed_fits"] = FailedFitsJson(r.failed_fits);
   json sh;
   sh["held_out_chi2"] = {{"before", Num(r.held_out_chi2.before)}, {"after", Num(r.held_out_chi2.after)}};

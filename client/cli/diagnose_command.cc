@@ -126,7 +126,10 @@ Status RunDiagnose(const DiagnoseArgs& a, std::ostream& out, std::ostream& err) 
   const json j = jobs::PrintedDiagnosis(doc);
   if (!a.write_model.empty()) {
     std::string header = "Written by aeromu diagnose: " + a.model + " plus";
-    for (const auto& e : r.effects) header += " " + e;
+    for (const auto& e : r.written_effects) header += " " + e;
+    if (r.written_effects.empty()) header += " no effect";
+    if (r.effects == std::vector<std::string>{"unexplained"})
+      header += r.written_effects.empty() ? "; the data are unexplained" : "; the data are unexplained, this is a partial fix";
     header += " (data " + a.data + ")";
     AEROMU_RETURN_IF_ERROR(io::WriteModelFile(r.updated_model, a.write_model, header));
   }
@@ -138,6 +141,11 @@ Status RunDiagnose(const DiagnoseArgs& a, std::ostream& out, std::ostream& err) 
   } else {    out << "model: " << r.model_name << " (" << r.theory << ")\n";
     out << "diagnosis:";
     for (const auto& e : r.effects) out << " " << e;
+    if (r.effects == std::vector<std::string>{"unexplained"} && !r.written_effects.empty()) {
+      out << " (model written with the partial fix";
+      for (const auto& e : r.written_effects) out << " " << e;
+      out << ")";
+    }
     out << "\n\n effect               probability  held-out chi2\n";
     for (const auto& c : r.candidates) {
       char line[128];

@@ -203,6 +203,10 @@ Status WriteReport(const std::string& dir, const diagnosis::DiagnosisResult& r, 
   md << "Selected explanation: **";
   for (std::size_t i = 0; i < r.effects.size(); ++i) md << (i ? " + " : "") << r.effects[i];
   md << "**";
+  if (r.effects == std::vector<std::string>{"unexplained"} && !r.written_effects.empty()) {
+    md << "; the model is written with the best fix as a partial one:";
+    for (const auto& e : r.written_effects) md << " " << e;
+  }
   if (!r.confounded_with.empty()) {
     md << "; confounded with:";
     for (const auto& c : r.confounded_with) md << " " << c;

@@ -363,6 +363,12 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
       }
     return n ? c / n : 0.0;
   };
+  // Out of the library, the best fix may still carry part of the gap: written when it
+  // predicts the held-out speeds (no fit saw them) markedly better than `none`.
+  const bool any_held = std::find(held.begin(), held.end(), true) != held.end();
+  const double held_none = held_mean(done[0]), held_best = held_mean(best);
+  const bool partial_fix = unexplained && !best.hypothesis.effects.empty() && any_held && held_none > 1.0 &&
+                           held_none - held_best >= o.partial_fix_share * (held_none - 1.0);
   for (std::size_t i = 0; i < done.size(); ++i) {
     if (done[i].hypothesis.effects.size() > 1) continue;
     const FitResult& f = done[i];
@@ -414,6 +420,9 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     u.held_out_chi2 = u.fit_chi2_eff = std::nan("");  // no model to score
     u.evidence.push_back("best fix (" + best.hypothesis.Name() + ") leaves chi2_eff per point " + Fmt(chi2_best) +
                          " of the nominal " + Fmt(chi2_none));
+    if (unexplained && !best.hypothesis.effects.empty() && any_held)
+      u.evidence.push_back("its held-out chi2 " + Fmt(held_best) + " against none's " + Fmt(held_none) + ": " +
+                           (partial_fix ? "written as a partial fix" : "not written (less than the share asked of a partial fix)"));
     res.candidates.push_back(std::move(u));
   }
   for (const FailedFit& f : failed) {
@@ -434,10 +443,15 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   aeroelastic::WingModel updated = fm.nominal();  // the model in the diagnosis's theory
   if (unexplained) {
     res.effects = {"unexplained"};
+    if (partial_fix) {
+      for (Effect e : best.hypothesis.effects) res.written_effects.push_back(EffectName(e));
+      AEROMU_ASSIGN_OR_RETURN(updated, fm.ModelWith(best.hypothesis, best.values));
+    }
   } else if (best.hypothesis.effects.empty()) {
     res.effects = {"none"};
   } else {
     for (Effect e : best.hypothesis.effects) res.effects.push_back(EffectName(e));
+    res.written_effects = res.effects;
     AEROMU_ASSIGN_OR_RETURN(updated, fm.ModelWith(best.hypothesis, best.values));
     const double w_best = w[rank[0]];
     for (std::size_t k = 1; k < rank.size(); ++k) {
@@ -453,11 +467,11 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
 
   // HOW FAR: the written model exactly (rebuilt), its FRF at the lines.
   AEROMU_ASSIGN_OR_RETURN(const aeroelastic::WingSystem after, fm.Build(updated));
-  const std::size_t written = unexplained ? 0 : static_cast<std::size_t>(rank[0]);  // `updated`'s hypothesis
+  const std::size_t written = unexplained && !partial_fix ? 0 : static_cast<std::size_t>(rank[0]);  // `updated`'s
   AEROMU_RETURN_IF_ERROR(fm.Predict(nominal, {}, all, &res.model_before, false));
   AEROMU_RETURN_IF_ERROR(fm.Predict(after.system, {}, all, &res.model_after, false));
   res.fit_before = done[0].prediction;
-  res.fit_after = unexplained ? done[0].prediction : best.prediction;
+  res.fit_after = done[written].prediction;
   const HeldOutMetrics mb = Metrics(d, res.model_before), ma = Metrics(d, res.model_after);
   res.held_out_chi2 = {mb.chi2, ma.chi2};
   res.magnitude_db_rms = {mb.db_rms, ma.db_rms};

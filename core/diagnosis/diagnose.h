@@ -76,6 +76,13 @@ struct DiagnosisOptions {
   double sharpness = 24.0;            ///< kappa.
   double unexplained_chi2 = 2.0;      ///< chi^2_eff / n left by the best fix above this ...
   double unexplained_share = 0.2;     ///< ... and above this share of the nominal one: `unexplained`.
+  /// With `unexplained`, the model is still written with the best fix (a partial fix)
+  /// when it predicts the held-out speeds, which no fit saw, better by at least this
+  /// share of their excess over the noise: chi^2_held(none) - chi^2_held(fix) >=
+  /// share (chi^2_held(none) - 1). No held-out speeds, no partial fix; > 1 = never.
+  /// (Development seeds 77-79, the stores out of the library: 9 cases pass, flutter
+  /// error 7 smaller, 2 larger; 0.25 keeps out a plate of share 0.13 that doubled it.)
+  double partial_fix_share = 0.25;
   std::optional<MeasuredFlutter> measured_flutter;
   /// With a measured flutter point, each hypothesis's written model is also scored on its
   /// flutter speed: ln(V_h / V_measured)^2 / (2 sigma^2) / kappa joins s, sigma this
@@ -144,6 +151,9 @@ struct DiagnosisResult {
   std::vector<HypothesisSummary> hypotheses;   ///< Every fit, pairs included, best first.
   std::vector<std::string> effects;            ///< The selected explanation.
   std::vector<std::string> confounded_with;
+  /// The effects the written model carries: `effects` (none for `none`), or with
+  /// `unexplained` the partial fix (see DiagnosisOptions::partial_fix_share) or none.
+  std::vector<std::string> written_effects;
   std::vector<FailedFit> failed_fits;          ///< Singles and pairs whose fit failed.
   // HOW FAR (held-out speeds, the model FRF as `aeromu frf` gives it)
   aeroelastic::WingModel updated_model;

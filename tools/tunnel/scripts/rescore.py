@@ -21,6 +21,7 @@ ap.add_argument('--uchi2', type=float); ap.add_argument('--ushare', type=float)
 ap.add_argument('-v', action='store_true')
 ap.add_argument('--extra', default='')
 ap.add_argument('--no-flutter', action='store_true')
+ap.add_argument('--surrogate', type=float, help='with unexplained, write the best fix when it removes this share of the held-out excess over 1')
 a = ap.parse_args()
 EXTRA = {kv.split('=')[0]: float(kv.split('=')[1]) for kv in a.extra.split(',') if kv}
 recs = []
@@ -55,7 +56,12 @@ def decide(j):
     if une: sel = ['unexplained']
     else: sel = hyps[ib]['effects'].split('+')
     # The written model's flutter speed, when the run has each hypothesis's.
-    written = [h for h in hyps if h['effects'] == 'none'][0] if une else hyps[ib]
+    none = [h for h in hyps if h['effects'] == 'none'][0]
+    written = none if une else hyps[ib]
+    if une and a.surrogate is not None and hyps[ib]['effects'] != 'none' and none['held_out_chi2'] > 1 and \
+            none['held_out_chi2'] - hyps[ib]['held_out_chi2'] >= a.surrogate * (none['held_out_chi2'] - 1):
+        written = hyps[ib]
+    decide.written = written; decide.none = none
     decide.flutter = written.get('flutter_speed_m_s')
     rank = list(sel)
     for e, p in sorted(probs.items(), key=lambda kv: -kv[1]):
@@ -68,6 +74,8 @@ Ss = []
 for cid, s, j in recs:
     labels = s['labels']; rank, probs, sel = decide(j)
     G = j['shrinkage']['held_out_chi2']
+    if a.delta is not None and decide.written is not decide.none and sel == ['unexplained']:
+        G = dict(G, after=G['before'] * decide.written['held_out_chi2'] / decide.none['held_out_chi2'])
     if G['before'] - floor >= 2 * floor:
         Ss.append((cid, (G['before'] - G['after']) / (G['before'] - floor)))
     if len(labels) != 1:
