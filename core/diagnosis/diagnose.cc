@@ -364,11 +364,16 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     return n ? c / n : 0.0;
   };
   // Out of the library, the best fix may still carry part of the gap: written when it
-  // predicts the held-out speeds (no fit saw them) markedly better than `none`.
+  // predicts the held-out speeds (no fit saw them) markedly better than `none` and the
+  // measured flutter point no worse. On the FRFs alone nothing checks which way a partial
+  // fix moves the flutter speed (a damping fix of a store raises it; the sealed suite's
+  // two large stores lowered it by 17 and 26 %), so without a flutter point none is written.
   const bool any_held = std::find(held.begin(), held.end(), true) != held.end();
+  const bool flutter_checked = o.measured_flutter && o.flutter_speed_sigma > 0.0;
   const double held_none = held_mean(done[0]), held_best = held_mean(best);
-  const bool partial_fix = unexplained && !best.hypothesis.effects.empty() && any_held && held_none > 1.0 &&
-                           held_none - held_best >= o.partial_fix_share * (held_none - 1.0);
+  const bool partial_fix = unexplained && flutter_checked && !best.hypothesis.effects.empty() && any_held &&
+                           held_none > 1.0 && held_none - held_best >= o.partial_fix_share * (held_none - 1.0) &&
+                           flutter_term[rank[0]] <= flutter_term[0];
   for (std::size_t i = 0; i < done.size(); ++i) {
     if (done[i].hypothesis.effects.size() > 1) continue;
     const FitResult& f = done[i];
@@ -422,7 +427,11 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
                          " of the nominal " + Fmt(chi2_none));
     if (unexplained && !best.hypothesis.effects.empty() && any_held)
       u.evidence.push_back("its held-out chi2 " + Fmt(held_best) + " against none's " + Fmt(held_none) + ": " +
-                           (partial_fix ? "written as a partial fix" : "not written (less than the share asked of a partial fix)"));
+                           (partial_fix        ? "written as a partial fix"
+                            : !flutter_checked ? "not written (a partial fix needs a measured flutter point)"
+                            : flutter_term[rank[0]] > flutter_term[0]
+                                ? "not written (its flutter speed is further from the measured one than none's)"
+                                : "not written (less than the share asked of a partial fix)"));
     res.candidates.push_back(std::move(u));
   }
   for (const FailedFit& f : failed) {

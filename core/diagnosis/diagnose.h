@@ -76,12 +76,13 @@ struct DiagnosisOptions {
   double sharpness = 24.0;            ///< kappa.
   double unexplained_chi2 = 2.0;      ///< chi^2_eff / n left by the best fix above this ...
   double unexplained_share = 0.2;     ///< ... and above this share of the nominal one: `unexplained`.
-  /// With `unexplained`, the model is still written with the best fix (a partial fix)
-  /// when it predicts the held-out speeds, which no fit saw, better by at least this
-  /// share of their excess over the noise: chi^2_held(none) - chi^2_held(fix) >=
-  /// share (chi^2_held(none) - 1). No held-out speeds, no partial fix; > 1 = never.
-  /// (Development seeds 77-79, the stores out of the library: 9 cases pass, flutter
-  /// error 7 smaller, 2 larger; 0.25 keeps out a plate of share 0.13 that doubled it.)
+  /// With `unexplained` and a measured flutter point in the score, the model is still
+  /// written with the best fix (a partial fix) when it predicts the held-out speeds, which
+  /// no fit saw, better by at least this share of their excess over the noise,
+  /// chi^2_held(none) - chi^2_held(fix) >= share (chi^2_held(none) - 1), and its flutter
+  /// speed is no further from the measured one than none's. No held-out speeds or no
+  /// flutter point, no partial fix; > 1 = never. (docs/diagnosis.md,
+  /// "A partial fix": development seeds 77-79 and the sealed suite's 10th look.)
   double partial_fix_share = 0.25;
   std::optional<MeasuredFlutter> measured_flutter;
   /// With a measured flutter point, each hypothesis's written model is also scored on its

@@ -414,12 +414,11 @@ double FlutterSpeed(const aeroelastic::WingModel& model, const std::vector<doubl
 
 // Out of the library: an 80 g tip mass (a candidate) with a 30 % gain error on sensor y1
 // (no candidate has one). No fix leaves less than a fifth of the nominal's chi^2, so the
-// data are `unexplained`; the best fix still predicts the held-out 14 m/s better by more
-// than a quarter of its excess, so the model is written with it as a partial fix. Its
-// flutter speed is closer to the truth's (the gain does not move flutter: the truth is
-// the nominal plus the mass, solved by p-k), and asked for more than the whole excess
-// the same fits write the nominal model.
-TEST(Diagnose, UnexplainedDataWriteTheBestFixWhenItPredictsTheHeldOutSpeedBetter) {
+// data are `unexplained`. With the measured flutter point (the truth's, solved by p-k: the
+// gain does not move flutter) the best fix predicts the held-out 14 m/s better by more than
+// a quarter of its excess and flutters closer to it than the nominal model, so the model is
+// written with it as a partial fix; on the FRFs alone the same fits write the nominal model.
+TEST(Diagnose, UnexplainedDataWriteTheBestFixWhenTheHeldOutSpeedAndTheFlutterPointAgree) {
   aeroelastic::WingModel truth = Kth();
   truth.structure.point_masses.push_back({truth.structure.semispan, 0.6 * 0.35, 0.08, 0.0});
   std::vector<io::MeasuredFrfRow> rows = Synthetic(truth, 0.95, 29, 41);
@@ -439,35 +438,38 @@ TEST(Diagnose, UnexplainedDataWriteTheBestFixWhenItPredictsTheHeldOutSpeedBetter
   SingleFits singles = FitSingles(*setup, *none, o, 0, o.candidates.size());
   std::vector<FitResult> fits = {*none};
   fits.insert(fits.end(), singles.fits.begin(), singles.fits.end());
+  const std::size_t masses = Kth().structure.point_masses.size();  // the model's own fittings
+
+  auto frf_only = ConcludeDiagnosis(*setup, fits, o);
+  ASSERT_TRUE(frf_only.ok()) << frf_only.status();
+  EXPECT_EQ(frf_only->effects, std::vector<std::string>{"unexplained"});
+  EXPECT_TRUE(frf_only->written_effects.empty());
+  EXPECT_EQ(frf_only->updated_model.structure.point_masses.size(), masses);
+  EXPECT_DOUBLE_EQ(frf_only->held_out_chi2.after, frf_only->held_out_chi2.before);
+
+  const double v_truth = FlutterSpeed(truth, o.flutter_speeds_m_s);
+  ASSERT_TRUE(std::isfinite(v_truth));
+  o.measured_flutter = MeasuredFlutter{v_truth, 3.0, "onset"};
   auto r = ConcludeDiagnosis(*setup, fits, o);
   ASSERT_TRUE(r.ok()) << r.status();
   ASSERT_EQ(r->effects, std::vector<std::string>{"unexplained"});
   ASSERT_FALSE(r->written_effects.empty());
   EXPECT_NE(std::find(r->written_effects.begin(), r->written_effects.end(), "added_mass"), r->written_effects.end());
-  // The rule on the reported figures: the best hypothesis's held-out chi^2 against none's.
+  // The rule on the reported figures: the best hypothesis's held-out chi^2 and flutter
+  // evidence against none's.
   const HypothesisSummary& best = r->hypotheses[0];
   const auto it = std::find_if(r->hypotheses.begin(), r->hypotheses.end(),
                                [](const HypothesisSummary& h) { return h.name == "none"; });
   ASSERT_NE(it, r->hypotheses.end());
   EXPECT_GE(it->held_out_chi2 - best.held_out_chi2, o.partial_fix_share * (it->held_out_chi2 - 1.0));
-  const std::size_t masses = Kth().structure.point_masses.size();  // the model's own fittings
+  EXPECT_LE(best.flutter_evidence, it->flutter_evidence);
   EXPECT_GT(r->updated_model.structure.point_masses.size(), masses);
   EXPECT_LT(r->held_out_chi2.after, r->held_out_chi2.before);
   // `aeromu flutter` of the written model reproduces "after", and it is the closer one.
   ASSERT_TRUE(r->flutter_before.found && r->flutter_after.found);
   EXPECT_NEAR(FlutterSpeed(r->updated_model, o.flutter_speeds_m_s), r->flutter_after.speed_m_s, 1e-9);
-  const double v_truth = FlutterSpeed(truth, o.flutter_speeds_m_s);
   EXPECT_LT(std::abs(r->flutter_after.speed_m_s - v_truth), std::abs(r->flutter_before.speed_m_s - v_truth))
       << "truth " << v_truth << ", before " << r->flutter_before.speed_m_s << ", after " << r->flutter_after.speed_m_s;
-
-  o.partial_fix_share = 1.01;
-  auto nominal = ConcludeDiagnosis(*setup, fits, o);
-  ASSERT_TRUE(nominal.ok()) << nominal.status();
-  EXPECT_EQ(nominal->effects, std::vector<std::string>{"unexplained"});
-  EXPECT_TRUE(nominal->written_effects.empty());
-  EXPECT_EQ(nominal->updated_model.structure.point_masses.size(), masses);
-  EXPECT_DOUBLE_EQ(nominal->held_out_chi2.after, nominal->held_out_chi2.before);
-  EXPECT_DOUBLE_EQ(nominal->flutter_after.speed_m_s, nominal->flutter_before.speed_m_s);
 }
 
 }  // namespace

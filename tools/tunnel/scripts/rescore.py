@@ -21,7 +21,7 @@ ap.add_argument('--uchi2', type=float); ap.add_argument('--ushare', type=float)
 ap.add_argument('-v', action='store_true')
 ap.add_argument('--extra', default='')
 ap.add_argument('--no-flutter', action='store_true')
-ap.add_argument('--surrogate', type=float, help='with unexplained, write the best fix when it removes this share of the held-out excess over 1')
+ap.add_argument('--surrogate', type=float, help='with unexplained and the flutter evidence, write the best fix when it removes this share of the held-out excess over 1 and is no further from the measured flutter point')
 a = ap.parse_args()
 EXTRA = {kv.split('=')[0]: float(kv.split('=')[1]) for kv in a.extra.split(',') if kv}
 recs = []
@@ -58,7 +58,10 @@ def decide(j):
     # The written model's flutter speed, when the run has each hypothesis's.
     none = [h for h in hyps if h['effects'] == 'none'][0]
     written = none if une else hyps[ib]
-    if une and a.surrogate is not None and hyps[ib]['effects'] != 'none' and none['held_out_chi2'] > 1 and \
+    # The partial fix (DiagnosisOptions::partial_fix_share): only with the flutter evidence,
+    # and no further from the measured flutter point than none.
+    if une and a.surrogate is not None and not a.no_flutter and hyps[ib]['effects'] != 'none' and \
+            none['held_out_chi2'] > 1 and hyps[ib].get('flutter_evidence', 1) <= none.get('flutter_evidence', 0) and \
             none['held_out_chi2'] - hyps[ib]['held_out_chi2'] >= a.surrogate * (none['held_out_chi2'] - 1):
         written = hyps[ib]
     decide.written = written; decide.none = none
