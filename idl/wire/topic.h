@@ -5,12 +5,15 @@
 #pragma once
 
 #include <dds/dds.h>
+#include <dds/ddsi/ddsi_serdata.h>
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 #include <vector>
 
 #include "core/common/status.h"
+#include "idl/wire/cdr_guard.h"
 #include "idl/wire/dds_error.h"
 #include "idl/wire/entity.h"
 #include "idl/wire/participant.h"
@@ -100,12 +103,16 @@ class Reader : public Entity {
 
   /// Takes up to `max_samples` samples (does not block) and copies them out of
   /// Cyclone's loan, which is always returned. A sample that fails conversion is
-  /// dropped and reported to the LogHook.
+  /// dropped and reported to the LogHook, and so is one whose read would abort
+  /// Cyclone DDS 0.10 (cdr_guard.h), before anything reads it.
   StatusOr<std::vector<Sample<V>>> Take(uint32_t max_samples = 64) {
     if (max_samples == 0) return std::vector<Sample<V>>{};
+    AEROMU_RETURN_IF_ERROR(DropWouldAbort(max_samples));
     std::vector<void*> buffers(max_samples, nullptr);  // nullptr: Cyclone lends the samples
     std::vector<dds_sample_info_t> infos(max_samples);
-    const dds_return_t n = dds_take(handle(), buffers.data(), infos.data(), max_samples, max_samples);
+    // Only the samples DropWouldAbort has looked at: one arriving in between waits for the next Take.
+    const dds_return_t n =
+        dds_take_mask(handle(), buffers.data(), infos.data(), max_samples, max_samples, DDS_READ_SAMPLE_STATE);
     if (n < 0) return DdsStatus(n, std::string("Reader<") + WireTraits<V>::kTypeName + ">::Take");
     Loan loan{handle(), buffers.data(), n};
     std::vector<Sample<V>> out;
@@ -130,6 +137,42 @@ class Reader : public Entity {
 
  private:
   explicit Reader(dds_entity_t h) : Entity(h) {}
+
+  // Looks at the samples not yet read in their serialised form (dds_readcdr marks
+  // them read, converts nothing) and takes away, unconverted, every instance that
+  // holds one whose read would abort.
+  Status DropWouldAbort(uint32_t max_samples) {
+    std::vector<ddsi_serdata*> data(max_samples, nullptr);
+    std::vector<dds_sample_info_t> infos(max_samples);
+    const dds_return_t n = dds_readcdr(handle(), data.data(), max_samples, infos.data(), DDS_NOT_READ_SAMPLE_STATE);
+    if (n < 0) return DdsStatus(n, std::string("Reader<") + WireTraits<V>::kTypeName + ">::Take (readcdr)");
+    std::vector<dds_instance_handle_t> bad;
+    for (int32_t i = 0; i < n; ++i) {
+      const dds_sample_info_t& info = infos[static_cast<size_t>(i)];
+      if (info.valid_data && ReadWouldAbort(data[static_cast<size_t>(i)], WireTraits<V>::Descriptor()) &&
+          std::find(bad.begin(), bad.end(), info.instance_handle) == bad.end())
+        bad.push_back(info.instance_handle);
+      ddsi_serdata_unref(data[static_cast<size_t>(i)]);
+    }
+    for (dds_instance_handle_t h : bad) {
+      int dropped = 0;
+      for (int round = 0; round < 1024; ++round) {  // bounded: the instance's samples, 64 at a time
+        ddsi_serdata* junk[64];
+        dds_sample_info_t junk_info[64];
+        const dds_return_t k = dds_takecdr_instance(handle(), junk, 64, junk_info, h, DDS_ANY_STATE);
+        if (k <= 0) break;
+        for (int32_t i = 0; i < k; ++i) ddsi_serdata_unref(junk[i]);
+        dropped += k;
+      }
+      LogError(Status(StatusCode::kInvalidArgument,
+                      std::string("Reader<") + WireTraits<V>::kTypeName + ">::Take: dropped " +
+                          std::to_string(dropped) +
+                          " sample(s) of an instance holding one whose DHEADER leaves out a nested struct "
+                          "(Cyclone DDS 0.10 would abort reading it)"));
+    }
+    return Status::Ok();
+  }
+
   // Returns a loan on every exit path (issue #2102: a forgotten loan leaks).
   struct Loan {
     dds_entity_t reader;

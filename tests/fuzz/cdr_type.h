@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "idl/wire/cdr_guard.h"
+
 extern "C" {
 #include <dds/dds.h>
 #include <dds/ddsi/ddsi_cdrstream.h>
@@ -32,11 +34,15 @@ class CdrType {
   }
 
   /// Normalises (validates, in place) and reads `bytes` into a zeroed `sample`
-  /// of the descriptor's size; false if Cyclone would drop the sample.
-  bool Read(std::vector<unsigned char>& bytes, void* sample) const {
+  /// of the descriptor's size; false if Cyclone would drop the sample or, with
+  /// `guard`, the aeromu reader would (idl/wire/cdr_guard.h: its read would abort).
+  bool Read(std::vector<unsigned char>& bytes, void* sample, bool guard = true) const {
     uint32_t actual = 0;
     if (bytes.size() > UINT32_MAX) return false;
     if (!dds_stream_normalize(bytes.data(), static_cast<uint32_t>(bytes.size()), false, kXcdr2, &st_, false, &actual))
+      return false;
+    if (guard && aeromu::wire::CheckCdrForRead(desc_.m_ops, bytes.data(), static_cast<uint32_t>(bytes.size())) ==
+                     aeromu::wire::CdrReadCheck::kWouldAbort)
       return false;
     dds_istream_t is;
     dds_istream_init(&is, actual, bytes.data(), kXcdr2);
@@ -56,6 +62,8 @@ class CdrType {
   }
 
   void Free(void* sample) const { dds_stream_free_sample(sample, desc_.m_ops); }
+
+  const ddsi_sertype_default& sertype() const { return st_; }
 
  private:
   const dds_topic_descriptor_t& desc_;

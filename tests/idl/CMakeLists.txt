@@ -3,6 +3,7 @@
 set(AEROMU_TEST_DDS_URI "file://${PROJECT_SOURCE_DIR}/tests/data/cyclonedds-loopback.xml")
 
 aeromu_test(NAME idl_values_test SOURCES values_test.cc DEPS aeromu::wire LABELS unit TIMEOUT 60)
+aeromu_test(NAME idl_cdr_guard_test SOURCES cdr_guard_test.cc DEPS aeromu::wire LABELS unit TIMEOUT 120)
 aeromu_test(NAME idl_config_test SOURCES config_test.cc LABELS unit TIMEOUT 60)
 aeromu_test(NAME idl_wire_test SOURCES wire_test.cc DEPS aeromu::wire LABELS integration TIMEOUT 60)
 

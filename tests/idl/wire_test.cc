@@ -19,9 +19,12 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
+#include "idl/wire/cdr_guard.h"
 #include "idl/wire/wire.h"
+#include "tests/fuzz/cdr_type.h"
 
 // Cyclone 0.10.2 leaks a 256-byte serialisation buffer when dds_write fails on
 // an enum outside its literals (measured with LSan: one leak per such write; a
@@ -289,6 +292,84 @@ TEST(WireLoopback, RequestPublishedReceivedAndIdentical) {
   }
   EXPECT_EQ(job1, DDS_IST_NOT_ALIVE_NO_WRITERS);
   EXPECT_EQ(job2, DDS_IST_NOT_ALIVE_DISPOSED);
+}
+
+// A peer's JobRequest whose DHEADER leaves out the nested header (what fuzz_wire found on
+// JobResult): Cyclone DDS 0.10 accepts it and its read would abort the server. The
+// reader drops it, says so, and the next valid request still arrives.
+TEST(WireLoopback, ASampleThatWouldAbortCycloneIsDroppedNotRead) {
+  std::vector<Status> logged;
+  SetLogHook([&](const Status& s) { logged.push_back(s); });
+  {
+    auto server = Participant::Create(170, LoopbackConfig());
+    auto client = Participant::Create(170, LoopbackConfig());
+    ASSERT_TRUE(server.ok() && client.ok());
+    auto server_topic = Topic<JobRequestValue>::Create(*server);
+    auto client_topic = Topic<JobRequestValue>::Create(*client);
+    ASSERT_TRUE(server_topic.ok() && client_topic.ok());
+    auto reader = Reader<JobRequestValue>::Create(*server, *server_topic, JobRequestReaderQos());
+    auto writer = Writer<JobRequestValue>::Create(*client, *client_topic, JobRequestWriterQos());
+    ASSERT_TRUE(reader.ok() && writer.ok());
+    ASSERT_TRUE(writer->WaitForReaders(1, kWait).ok());
+    ASSERT_TRUE(reader->WaitForWriters(1, kWait).ok());
+
+    // The topic's sertype, from a sample of its own read back serialised on the client side.
+    auto probe = Reader<JobRequestValue>::Create(*client, *client_topic, JobRequestReaderQos());
+    ASSERT_TRUE(probe.ok());
+    JobRequestValue first;
+    first.header = {UniqueClientId(), 1, ""};
+    ASSERT_TRUE(writer->Write(first).ok());
+    ddsi_serdata* own = nullptr;
+    dds_sample_info_t info;
+    for (int i = 0; i < 200 && dds_takecdr(probe->handle(), &own, 1, &info, DDS_ANY_STATE) <= 0; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_NE(own, nullptr);
+    const struct ddsi_sertype* st = own->type;
+    ddsi_serdata_unref(own);
+    // A whole request (delimited XCDR2, little-endian) whose DHEADER is cut back until it leaves out a
+    // nested struct but still holds the key (a sample without its key Cyclone drops itself).
+    CSample<aeromu_JobRequest> c;
+    ASSERT_TRUE(ToC(first, &c).ok());
+    std::vector<unsigned char> body = fuzz::CdrType(aeromu_JobRequest_desc).Write(&c.c());
+    ASSERT_GE(body.size(), 8u);
+    std::vector<unsigned char> bytes = {0x00, 0x09, 0x00, 0x00};  // D_CDR2_LE
+    bytes.insert(bytes.end(), body.begin(), body.end());
+    {
+      ddsrt_iovec_t iov;
+      iov.iov_base = bytes.data();
+      iov.iov_len = bytes.size();
+      ddsi_serdata* whole = ddsi_serdata_from_ser_iov(st, SDK_DATA, 1, &iov, bytes.size());
+      ASSERT_NE(whole, nullptr) << "the whole sample is refused";
+      ddsi_serdata_unref(whole);
+    }
+    // As an older peer sends it: the bytes end where the DHEADER says.
+    ddsi_serdata* sd = nullptr;
+    for (uint32_t d = static_cast<uint32_t>(body.size()) - 4; d > 0 && !sd; --d) {
+      std::vector<unsigned char> cut(bytes.begin(), bytes.begin() + 8 + d);
+      std::memcpy(cut.data() + 4, &d, 4);
+      if (CheckCdrForRead(aeromu_JobRequest_desc.m_ops, cut.data() + 4, d + 4) != CdrReadCheck::kWouldAbort) continue;
+      ddsrt_iovec_t iov;
+      iov.iov_base = cut.data();
+      iov.iov_len = cut.size();
+      sd = ddsi_serdata_from_ser_iov(st, SDK_DATA, 1, &iov, cut.size());
+    }
+    ASSERT_NE(sd, nullptr) << "no truncation both accepted by Cyclone and caught by the guard";
+    ASSERT_EQ(dds_writecdr(writer->handle(), sd), DDS_RETCODE_OK);
+
+    const std::string client_id = UniqueClientId();
+    JobRequestValue good;
+    good.header = {client_id, 1, ""};
+    good.job.kind = jobs::JobKind::kFlutter;
+    ASSERT_TRUE(writer->Write(good).ok());
+    auto got = TakeUntil(*server, *reader, 1, [&](const Sample<JobRequestValue>& s) {
+      return s.valid() && s.value.header.client_id == client_id;
+    });
+    ASSERT_EQ(got.size(), 1u);
+  }
+  SetLogHook(nullptr);
+  bool dropped = false;
+  for (const auto& s : logged) dropped = dropped || s.message().find("would abort") != std::string::npos;
+  EXPECT_TRUE(dropped) << logged.size() << " log lines";
 }
 
 TEST(WireLoopback, CycloneRejectsSampleBeyondIdlBound) {

@@ -30,7 +30,7 @@ using testing::Clock;
 using testing::ServerOptions;
 using testing::ServerProcess;
 
-// Domains of this file (tests/idl: 171-179, server tests: 180 + index).
+// Domains of this file (tests/idl: 170-179, server tests: 180 + index).
 constexpr int kDomainClientFirst = 201;
 constexpr int kDomainTwoServers = 202;
 constexpr int kDomainKill = 203;
