@@ -65,7 +65,7 @@ class Walk {
   // dds_stream_read_delimited: members past the DHEADER's end are default-filled.
   const uint32_t* Delimited(const uint32_t* ops) {
     uint32_t dsize = 0;
-    if (!U32(&dsize)) return Fail(CdrReadCheck::kUnknown);
+    if (!U32(&dsize)) return Fail(CdrReadCheck::kPastTheEnd);
     const uint32_t start = off_;
     ++ops;
     while (ops && *ops != DDS_OP_RTS) {
@@ -79,7 +79,7 @@ class Walk {
         return Fail(CdrReadCheck::kUnknown);
       }
     }
-    if (ops && off_ - start < dsize && !Skip(dsize - (off_ - start))) return Fail(CdrReadCheck::kUnknown);
+    if (ops && off_ - start < dsize && !Skip(dsize - (off_ - start))) return Fail(CdrReadCheck::kPastTheEnd);
     return ops;
   }
 
@@ -101,20 +101,20 @@ class Walk {
     const uint32_t t = DDS_OP_TYPE(insn);
     if (Primitive(t)) {
       const uint32_t n = PrimitiveSize(t);
-      if (!Align(n < 4 ? n : 4) || !Skip(n)) return Fail(CdrReadCheck::kUnknown);
+      if (!Align(n < 4 ? n : 4) || !Skip(n)) return Fail(CdrReadCheck::kPastTheEnd);
       return ops + 2;
     }
     switch (t) {
       case DDS_OP_VAL_ENU: {
         const uint32_t n = DDS_OP_TYPE_SZ(insn);
-        if (!Align(n) || !Skip(n)) return Fail(CdrReadCheck::kUnknown);
+        if (!Align(n) || !Skip(n)) return Fail(CdrReadCheck::kPastTheEnd);
         return ops + 3;
       }
       case DDS_OP_VAL_STR:
-        if (!String()) return Fail(CdrReadCheck::kUnknown);
+        if (!String()) return Fail(CdrReadCheck::kPastTheEnd);
         return ops + 2;
       case DDS_OP_VAL_BST:
-        if (!String()) return Fail(CdrReadCheck::kUnknown);
+        if (!String()) return Fail(CdrReadCheck::kPastTheEnd);
         return ops + 3;
       case DDS_OP_VAL_SEQ:
       case DDS_OP_VAL_BSQ: return Sequence(insn, ops);
@@ -131,18 +131,18 @@ class Walk {
     const uint32_t bound = DDS_OP_TYPE(insn) == DDS_OP_VAL_BSQ ? 1 : 0;
     const uint32_t sub = DDS_OP_SUBTYPE(insn);
     uint32_t dheader = 0, n = 0;
-    if (!Primitive(sub) && !U32(&dheader)) return Fail(CdrReadCheck::kUnknown);  // XCDR2: non-primitive elements
-    if (!U32(&n)) return Fail(CdrReadCheck::kUnknown);
+    if (!Primitive(sub) && !U32(&dheader)) return Fail(CdrReadCheck::kPastTheEnd);  // XCDR2: non-primitive elements
+    if (!U32(&n)) return Fail(CdrReadCheck::kPastTheEnd);
     if (Primitive(sub)) {
       const uint32_t s = PrimitiveSize(sub);
-      if (n > 0 && (!Align(s < 4 ? s : 4) || !Skip(static_cast<uint64_t>(n) * s))) return Fail(CdrReadCheck::kUnknown);
+      if (n > 0 && (!Align(s < 4 ? s : 4) || !Skip(static_cast<uint64_t>(n) * s))) return Fail(CdrReadCheck::kPastTheEnd);
       return ops + 2 + bound;
     }
     switch (sub) {
       case DDS_OP_VAL_STR:
       case DDS_OP_VAL_BST:
         for (uint32_t i = 0; i < n; ++i)
-          if (!String()) return Fail(CdrReadCheck::kUnknown);
+          if (!String()) return Fail(CdrReadCheck::kPastTheEnd);
         return ops + (sub == DDS_OP_VAL_STR ? 2 : 3) + bound;
       case DDS_OP_VAL_STU: {
         const uint32_t* elem = ops + DDS_OP_ADR_JSR(ops[3 + bound]);
@@ -219,9 +219,10 @@ bool ReadWouldAbort(const ddsi_serdata* sample, const dds_topic_descriptor* desc
   bool abort = false;
   // The encapsulation identifier, big-endian on the wire: 0x0008/0x0009 = D_CDR2 BE/LE
   // (delimited XCDR2, the encoding of @appendable types; q_protocol.h).
-  if (ref.iov_len >= 8 && bytes[0] == 0 && (bytes[1] == 0x08 || bytes[1] == 0x09))
-    abort = CheckCdrForRead(desc->m_ops, bytes + 4, static_cast<uint32_t>(ref.iov_len - 4)) ==
-            CdrReadCheck::kWouldAbort;
+  if (ref.iov_len >= 8 && bytes[0] == 0 && (bytes[1] == 0x08 || bytes[1] == 0x09)) {
+    const CdrReadCheck c = CheckCdrForRead(desc->m_ops, bytes + 4, static_cast<uint32_t>(ref.iov_len - 4));
+    abort = c == CdrReadCheck::kWouldAbort || c == CdrReadCheck::kPastTheEnd;
+  }
   ddsi_serdata_to_ser_unref(held, &ref);
   return abort;
 }

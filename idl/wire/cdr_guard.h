@@ -5,7 +5,9 @@
 // (fixed upstream after 0.10). One such sample from any peer on the domain
 // would stop a server or a client (docs/reliability.md). CheckCdrForRead walks
 // a type's ops over the normalised XCDR2 bytes as dds_stream_read does and says
-// whether the read would get there, so that the sample is dropped instead.
+// whether the read would get there, so that the sample is dropped instead. The
+// fuzzer found a second hole the same walk closes: a sample normalisation accepts
+// whose read then copies past the end of the buffer (heap over-read).
 #pragma once
 
 #include <cstdint>
@@ -18,7 +20,8 @@ namespace aeromu::wire {
 enum class CdrReadCheck {
   kSafe,        ///< dds_stream_read fills every member without aborting.
   kWouldAbort,  ///< A DHEADER leaves out a nested @appendable struct.
-  kUnknown,     ///< The bytes end early or an op this guard does not model appears.
+  kPastTheEnd,  ///< A member runs past the end of the data: the read would over-read the heap.
+  kUnknown,     ///< An op this guard does not model (the read goes ahead).
 };
 
 /// `ops`: the topic descriptor's m_ops; `data`, `size`: the sample's whole XCDR2
@@ -26,8 +29,8 @@ enum class CdrReadCheck {
 /// A member that starts inside its DHEADER's extent is read whole, as Cyclone does.
 CdrReadCheck CheckCdrForRead(const uint32_t* ops, const unsigned char* data, uint32_t size);
 
-/// A taken sample of type `desc`: true if reading it would abort (only delimited
-/// XCDR2, the encoding of @appendable types, is checked).
+/// A taken sample of type `desc`: true if reading it would abort or read past its
+/// end (only delimited XCDR2, the encoding of @appendable types, is checked).
 bool ReadWouldAbort(const ddsi_serdata* sample, const dds_topic_descriptor* desc);
 
 }  // namespace aeromu::wire

@@ -104,7 +104,7 @@ class Reader : public Entity {
   /// Takes up to `max_samples` samples (does not block) and copies them out of
   /// Cyclone's loan, which is always returned. A sample that fails conversion is
   /// dropped and reported to the LogHook, and so is one whose read would abort
-  /// Cyclone DDS 0.10 (cdr_guard.h), before anything reads it.
+  /// Cyclone DDS 0.10 or run past the sample's end (cdr_guard.h), before anything reads it.
   StatusOr<std::vector<Sample<V>>> Take(uint32_t max_samples = 64) {
     if (max_samples == 0) return std::vector<Sample<V>>{};
     AEROMU_RETURN_IF_ERROR(DropWouldAbort(max_samples));
@@ -140,7 +140,7 @@ class Reader : public Entity {
 
   // Looks at the samples not yet read in their serialised form (dds_readcdr marks
   // them read, converts nothing) and takes away, unconverted, every instance that
-  // holds one whose read would abort.
+  // holds one whose read would abort or over-read.
   Status DropWouldAbort(uint32_t max_samples) {
     std::vector<ddsi_serdata*> data(max_samples, nullptr);
     std::vector<dds_sample_info_t> infos(max_samples);
@@ -167,8 +167,8 @@ class Reader : public Entity {
       LogError(Status(StatusCode::kInvalidArgument,
                       std::string("Reader<") + WireTraits<V>::kTypeName + ">::Take: dropped " +
                           std::to_string(dropped) +
-                          " sample(s) of an instance holding one whose DHEADER leaves out a nested struct "
-                          "(Cyclone DDS 0.10 would abort reading it)"));
+                          " sample(s) of an instance holding one that Cyclone DDS 0.10 would abort or "
+                          "over-read on reading (a DHEADER leaving out a nested struct, a member past the end)"));
     }
     return Status::Ok();
   }

@@ -177,6 +177,17 @@ StatusOr<E> GetEnum(std::string_view field, const C& c_field, C c_max) {
   return static_cast<E>(v);
 }
 
+// C boolean -> bool, for the same reason as GetEnum: Cyclone DDS 0.10 does not check
+// a boolean's byte, and a bool holding anything but 0 or 1 is undefined behaviour in
+// C++ (UBSan, fuzz_wire: "load of value 8, which is not a valid value for type 'bool'").
+StatusOr<bool> GetBool(std::string_view field, const bool& c_field) {
+  static_assert(sizeof c_field == 1);
+  unsigned char raw;
+  std::memcpy(&raw, &c_field, 1);
+  if (raw > 1) return InvalidArgument(std::string(field) + " = " + std::to_string(raw) + ": a boolean is 0 or 1");
+  return raw == 1;
+}
+
 // C++ enum -> C enum; a static_cast'ed out-of-range value is refused by name.
 // Left to Cyclone, dds_write would fail without naming the field, and Cyclone
 // 0.10.2 leaks 256 bytes on every write that fails in serialisation (LSan).
@@ -387,7 +398,7 @@ StatusOr<jobs::ValidationSpec> GetValidation(const aeromu_ValidationSettings& c)
   v.band_min_hz = c.band_min_hz;
   v.band_max_hz = c.band_max_hz;
   v.alpha_intervals = c.alpha_intervals;
-  v.estimate_weights = c.estimate_weights;
+  AEROMU_ASSIGN_OR_RETURN(v.estimate_weights, GetBool("JobRequest.validation.estimate_weights", c.estimate_weights));
   AEROMU_ASSIGN_OR_RETURN(v.weight_grouping, GetWeightGrouping(c.weight_grouping));
   v.points_total = c.points_total;
   return v;
@@ -427,17 +438,22 @@ StatusOr<jobs::DiagnosisSpec> GetDiagnosis(const aeromu_JobRequest& c) {
       CheckCount("JobRequest.diagnosis.holdout_speeds_m_s", c.diagnosis_holdout_speeds_m_s._length, kMaxSweepPoints));
   d.holdout_speeds_m_s = CopySeq(c.diagnosis_holdout_speeds_m_s._buffer, c.diagnosis_holdout_speeds_m_s._length);
   AEROMU_ASSIGN_OR_RETURN(d.candidates, GetNames("JobRequest.diagnosis.candidates", c.diagnosis_candidates, kMaxCandidates));
-  d.hann_window = c.diagnosis_hann_window;
+  AEROMU_ASSIGN_OR_RETURN(d.hann_window, GetBool("JobRequest.diagnosis_hann_window", c.diagnosis_hann_window));
   d.aero_correction = GetString(c.diagnosis_aero_correction);
   d.aero_correction_degree = c.diagnosis_aero_correction_degree;
-  d.aero_correction_motion_only = c.diagnosis_aero_correction_motion_only;
-  if (c.diagnosis_has_measured_flutter) d.measured_flutter_speed_m_s = c.diagnosis_measured_flutter_speed_m_s;
+  AEROMU_ASSIGN_OR_RETURN(d.aero_correction_motion_only, GetBool("JobRequest.diagnosis_aero_correction_motion_only",
+                                                                   c.diagnosis_aero_correction_motion_only));
+  AEROMU_ASSIGN_OR_RETURN(const bool has_flutter,
+                          GetBool("JobRequest.diagnosis_has_measured_flutter", c.diagnosis_has_measured_flutter));
+  if (has_flutter) d.measured_flutter_speed_m_s = c.diagnosis_measured_flutter_speed_m_s;
   d.measured_flutter_frequency_hz = c.diagnosis_measured_flutter_frequency_hz;
   d.measured_flutter_kind = GetString(c.diagnosis_measured_flutter_kind);
   d.alpha_points = c.diagnosis_alpha_points;
   d.data_source = GetString(c.diagnosis_data_source);
-  d.fits_only = c.diagnosis_fits_only;
-  d.flutter_speed_sigma = c.diagnosis_flutter_not_evidence ? 0.0
+  AEROMU_ASSIGN_OR_RETURN(d.fits_only, GetBool("JobRequest.diagnosis_fits_only", c.diagnosis_fits_only));
+  AEROMU_ASSIGN_OR_RETURN(const bool not_evidence,
+                          GetBool("JobRequest.diagnosis_flutter_not_evidence", c.diagnosis_flutter_not_evidence));
+  d.flutter_speed_sigma = not_evidence ? 0.0
                           : c.diagnosis_flutter_speed_sigma == 0.0 ? jobs::DiagnosisSpec{}.flutter_speed_sigma
                                                                    : c.diagnosis_flutter_speed_sigma;
   return d;
@@ -512,8 +528,10 @@ StatusOr<JobRequestValue> FromC(const aeromu_JobRequest& c) {
   j.measured.reserve(c.measured._length);
   for (uint32_t i = 0; i < c.measured._length && c.measured._buffer != nullptr; ++i) {
     const aeromu_MeasuredPoint& m = c.measured._buffer[i];
+    AEROMU_ASSIGN_OR_RETURN(const bool has_coherence,
+                            GetBool("JobRequest.measured[" + std::to_string(i) + "].has_coherence", m.has_coherence));
     j.measured.push_back(jobs::MeasuredPoint{m.speed_m_s, m.frequency_hz, GetString(m.sensor), m.re, m.im,
-                                             m.has_coherence ? std::optional<double>(m.coherence) : std::nullopt});
+                                             has_coherence ? std::optional<double>(m.coherence) : std::nullopt});
   }
   v.chunk = GetChunk(c.chunk);
   j.envelope_min_speed_m_s = c.envelope_min_speed_m_s;

@@ -35,15 +35,18 @@ class CdrType {
 
   /// Normalises (validates, in place) and reads `bytes` into a zeroed `sample`
   /// of the descriptor's size; false if Cyclone would drop the sample or, with
-  /// `guard`, the aeromu reader would (idl/wire/cdr_guard.h: its read would abort).
+  /// `guard`, the aeromu reader would (idl/wire/cdr_guard.h: its read would abort
+  /// or run past the end).
   bool Read(std::vector<unsigned char>& bytes, void* sample, bool guard = true) const {
     uint32_t actual = 0;
-    if (bytes.size() > UINT32_MAX) return false;
+    if (bytes.empty() || bytes.size() > UINT32_MAX) return false;  // an empty vector's data() may be null
     if (!dds_stream_normalize(bytes.data(), static_cast<uint32_t>(bytes.size()), false, kXcdr2, &st_, false, &actual))
       return false;
-    if (guard && aeromu::wire::CheckCdrForRead(desc_.m_ops, bytes.data(), static_cast<uint32_t>(bytes.size())) ==
-                     aeromu::wire::CdrReadCheck::kWouldAbort)
-      return false;
+    if (guard) {
+      using aeromu::wire::CdrReadCheck;
+      const CdrReadCheck c = aeromu::wire::CheckCdrForRead(desc_.m_ops, bytes.data(), static_cast<uint32_t>(bytes.size()));
+      if (c == CdrReadCheck::kWouldAbort || c == CdrReadCheck::kPastTheEnd) return false;
+    }
     dds_istream_t is;
     dds_istream_init(&is, actual, bytes.data(), kXcdr2);
     dds_stream_read_sample(&is, sample, &st_);

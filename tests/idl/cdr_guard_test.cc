@@ -77,7 +77,7 @@ void EveryTruncation(const V& value, int* aborts, int* safe) {
     // The whole buffer: a member that starts inside the DHEADER's extent is read whole.
     const CdrReadCheck c =
         CheckCdrForRead(WireTraits<V>::Descriptor()->m_ops, probe.data(), static_cast<uint32_t>(probe.size()));
-    ASSERT_NE(c, CdrReadCheck::kUnknown) << "DHEADER " << d;
+    ASSERT_TRUE(c == CdrReadCheck::kSafe || c == CdrReadCheck::kWouldAbort) << "DHEADER " << d;
     if (c == CdrReadCheck::kSafe) {
       EXPECT_TRUE(CycloneReads<V>(bytes)) << "DHEADER " << d;
       ++*safe;
@@ -125,7 +125,7 @@ void EveryWordShortened(const V& value, int* aborts, int* safe) {
         continue;
       const CdrReadCheck c =
           CheckCdrForRead(WireTraits<V>::Descriptor()->m_ops, probe.data(), static_cast<uint32_t>(probe.size()));
-      ASSERT_NE(c, CdrReadCheck::kUnknown) << "word " << o << " = " << v;
+      ASSERT_TRUE(c == CdrReadCheck::kSafe || c == CdrReadCheck::kWouldAbort) << "word " << o << " = " << v;
       if (c == CdrReadCheck::kSafe) {
         EXPECT_TRUE(CycloneReads<V>(bytes)) << "word " << o << " = " << v;
         ++*safe;
@@ -161,6 +161,27 @@ TEST(CdrGuard, TheFuzzersReproducerIsCaught) {
   std::vector<unsigned char> bytes(in.begin() + 1, in.end());
   EXPECT_EQ(CheckCdrForRead(aeromu_JobResult_desc.m_ops, bytes.data(), static_cast<uint32_t>(bytes.size())),
             CdrReadCheck::kWouldAbort);
+}
+
+// What fuzz_wire found next, once the guard let it past the abort: a request that
+// normalisation accepts and whose read copies 512 bytes past the end of its 2831
+// (AddressSanitizer, heap-buffer-overflow inside dds_stream_read_sample).
+TEST(CdrGuard, TheFuzzersOverReadIsCaught) {
+  std::ifstream f(std::string(AEROMU_SOURCE_DIR) + "/tests/fuzz/corpus/wire/cyclone-0.10-read-overread-jobrequest",
+                  std::ios::binary);
+  ASSERT_TRUE(f) << "reproducer missing";
+  std::vector<unsigned char> in((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(in.size(), 2832u);
+  ASSERT_EQ(in[0] & 1, 0);  // the JobRequest topic
+  std::vector<unsigned char> bytes(in.begin() + 1, in.end());
+  const fuzz::CdrType type(aeromu_JobRequest_desc);
+  std::vector<unsigned char> probe = bytes;
+  uint32_t actual = 0;
+  ASSERT_TRUE(dds_stream_normalize(probe.data(), static_cast<uint32_t>(probe.size()), false, fuzz::kXcdr2,
+                                   &type.sertype(), false, &actual))
+      << "Cyclone now refuses it itself: the premise changed";
+  EXPECT_EQ(CheckCdrForRead(aeromu_JobRequest_desc.m_ops, probe.data(), static_cast<uint32_t>(probe.size())),
+            CdrReadCheck::kPastTheEnd);
 }
 
 }  // namespace

@@ -325,6 +325,38 @@ TEST(WireValues, IdlDefaultsBecomeTheContractDefaults) {
   EXPECT_EQ(v->job.model_source, "model_document");
 }
 
+// A boolean byte other than 0 or 1 (Cyclone DDS 0.10 passes it through; found by
+// fuzz_wire) is refused by name, never loaded as a bool (undefined behaviour).
+TEST(WireValues, ABooleanByteOtherThanZeroOrOneIsRefusedByName) {
+  const JobRequestValue typical = TypicalRequest();
+  const unsigned char eight = 8;
+  {
+    CSample<aeromu_JobRequest> c;
+    ASSERT_TRUE(ToC(typical, &c).ok());
+    std::memcpy(&c.c().validation.estimate_weights, &eight, 1);
+    const StatusOr<JobRequestValue> v = FromC(c.c());
+    ASSERT_FALSE(v.ok());
+    EXPECT_NE(v.status().message().find("JobRequest.validation.estimate_weights = 8: a boolean is 0 or 1"),
+              std::string::npos)
+        << v.status();
+  }
+  {
+    CSample<aeromu_JobRequest> c;
+    ASSERT_TRUE(ToC(typical, &c).ok());
+    std::memcpy(&c.c().diagnosis_fits_only, &eight, 1);
+    const StatusOr<JobRequestValue> v = FromC(c.c());
+    ASSERT_FALSE(v.ok());
+    EXPECT_NE(v.status().message().find("JobRequest.diagnosis_fits_only = 8"), std::string::npos) << v.status();
+  }
+  CSample<aeromu_JobRequest> c;
+  ASSERT_TRUE(ToC(typical, &c).ok());
+  const unsigned char one = 1;
+  std::memcpy(&c.c().diagnosis_hann_window, &one, 1);
+  const StatusOr<JobRequestValue> v = FromC(c.c());
+  ASSERT_TRUE(v.ok()) << v.status();
+  EXPECT_TRUE(v->job.diagnosis.hann_window);
+}
+
 TEST(WireValues, ReservedLiteralsAndMembersAreRefusedByName) {
   // Literals and members of an older contract that no aeromu writer produces:
   // FromC refuses them (the Reader drops such a sample and logs why).
