@@ -54,6 +54,23 @@ class CdrType {
     return true;
   }
 
+  /// What a reader's receive path does before it stores a sample: normalise a copy of
+  /// `bytes` and extract the key from it; false if Cyclone would drop the sample there.
+  bool ExtractKey(std::vector<unsigned char> bytes) const {
+    uint32_t actual = 0;
+    if (bytes.empty() || bytes.size() > UINT32_MAX) return false;
+    if (!dds_stream_normalize(bytes.data(), static_cast<uint32_t>(bytes.size()), false, kXcdr2, &st_, false, &actual))
+      return false;
+    dds_istream_t is;
+    dds_istream_init(&is, actual, bytes.data(), kXcdr2);
+    dds_ostream_t os;
+    dds_ostream_init(&os, 0, kXcdr2);
+    const bool ok = dds_stream_extract_key_from_data(&is, &os, &st_);
+    dds_ostream_fini(&os);
+    dds_istream_fini(&is);
+    return ok;
+  }
+
   /// The bytes a writer would send for `sample`.
   std::vector<unsigned char> Write(const void* sample) const {
     dds_ostream_t os;

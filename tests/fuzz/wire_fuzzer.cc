@@ -1,6 +1,7 @@
 // libFuzzer: what a server or client does with bytes that arrive on a topic:
-// Cyclone's normalisation and read of the CDR sample, then FromC and, for a
-// request, the job checks the server runs before accepting it. The first byte
+// Cyclone's normalisation and key extraction, our reader's guard (cdr_guard.h),
+// Cyclone's read of the CDR sample, then FromC and, for a request, the job
+// checks the server runs before accepting it. The first byte
 // picks the topic (requests reach servers, results reach clients).
 #include <cstddef>
 #include <cstdint>
@@ -16,6 +17,7 @@ namespace {
 
 template <typename C>
 void Decode(const aeromu::fuzz::CdrType& type, std::vector<unsigned char>& bytes) {
+  if (!type.ExtractKey(bytes)) return;  // the receive path drops it before any reader sees it
   C sample;
   std::memset(&sample, 0, sizeof sample);
   if (!type.Read(bytes, &sample)) return;
