@@ -5,12 +5,15 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 
 #include <nlohmann/json.hpp>
 
 #include "core/io/model_file.h"
 #include "jobs/run_job.h"
+#include "idl/wire/cdr_guard.h"
+#include "tests/fuzz/cdr_type.h"
 #include "tests/integration/server_process.h"
 
 namespace aeromu::testing {
@@ -255,6 +258,35 @@ TEST(ServerProcess, HostileRequestsGetErrorsAndTheServerStaysUp) {
   }
   ExpectAnswersModes(f);
   EXPECT_EQ(f.server->Stop(), 0);
+}
+
+// A request cut back, as an older or hostile peer may send it, so that it leaves out a
+// nested struct: Cyclone DDS 0.10 would abort the server reading it (docs/reliability.md).
+// The server drops it, logs why, and answers the next request.
+TEST(ServerProcess, ARequestThatWouldAbortCycloneDoesNotStopTheServer) {
+  Fixture f;
+  ASSERT_NO_FATAL_FAILURE(StartServer(13, Opts(2), &f));
+  wire::CSample<aeromu_JobRequest> c;
+  ASSERT_TRUE(wire::ToC(ModesRequest(f.client->NextHeader(f.server->server_id())), &c).ok());
+  const std::vector<unsigned char> body = fuzz::CdrType(aeromu_JobRequest_desc).Write(&c.c());
+  ASSERT_GE(body.size(), 8u);
+  Status sent(StatusCode::kFailedPrecondition, "no truncation both accepted by Cyclone and caught by the guard");
+  for (uint32_t d = static_cast<uint32_t>(body.size()) - 4; d > 0 && !sent.ok(); --d) {
+    std::vector<unsigned char> cut = {0x00, 0x09, 0x00, 0x00};  // D_CDR2_LE
+    cut.insert(cut.end(), body.begin(), body.begin() + 4 + d);
+    std::memcpy(cut.data() + 4, &d, 4);
+    if (wire::CheckCdrForRead(aeromu_JobRequest_desc.m_ops, cut.data() + 4, d + 4) != wire::CdrReadCheck::kWouldAbort)
+      continue;
+    sent = f.client->SendSerialised(cut);
+    if (sent.code() == StatusCode::kInvalidArgument) continue;  // Cyclone refuses this cut itself
+  }
+  ASSERT_TRUE(sent.ok()) << sent;
+  ExpectAnswersModes(f);
+  EXPECT_TRUE(f.server->running());
+  EXPECT_EQ(f.server->Stop(), 0);
+  auto log = io::ReadTextFile(f.server->log_file());
+  ASSERT_TRUE(log.ok()) << log.status();
+  EXPECT_NE(log->find("would abort"), std::string::npos) << *log;
 }
 
 TEST(ServerProcess, FullQueueGetsABusyReply) {
