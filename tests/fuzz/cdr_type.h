@@ -71,6 +71,28 @@ class CdrType {
     return ok;
   }
 
+  /// A key-only sample (a dispose or unregister): normalise `bytes` as a key, let
+  /// Cyclone build its key buffer from it, and read that into `sample`'s key fields,
+  /// as the receive path and a take of the invalid sample do.
+  bool ReadKey(std::vector<unsigned char> bytes, void* sample) const {
+    uint32_t actual = 0;
+    if (bytes.empty() || bytes.size() > UINT32_MAX) return false;
+    if (!dds_stream_normalize(bytes.data(), static_cast<uint32_t>(bytes.size()), false, kXcdr2, &st_, true, &actual))
+      return false;
+    dds_istream_t is;
+    dds_istream_init(&is, actual, bytes.data(), kXcdr2);
+    dds_ostream_t os;
+    dds_ostream_init(&os, 0, kXcdr2);
+    dds_stream_extract_key_from_key(&is, &os, &st_);
+    dds_istream_fini(&is);
+    dds_istream_t ks;
+    dds_istream_init(&ks, os.m_index, os.m_buffer, kXcdr2);
+    dds_stream_read_key(&ks, static_cast<char*>(sample), &st_);
+    dds_istream_fini(&ks);
+    dds_ostream_fini(&os);
+    return true;
+  }
+
   /// The bytes a writer would send for `sample`.
   std::vector<unsigned char> Write(const void* sample) const {
     dds_ostream_t os;
