@@ -5,17 +5,16 @@
 // about 1 (chi^2 with 2 n degrees of freedom over n complex points).
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 #include <gtest/gtest.h>
 
-#include "core/aeroelastic/frequency_response.h"
 #include "core/aeroelastic/pk_method.h"
 #include "core/aeroelastic/wing_system.h"
 #include "core/diagnosis/candidate_fit.h"
 #include "core/diagnosis/diagnose.h"
 #include "core/io/model_file.h"
 #include "tests/common/kth_model.h"
+#include "tests/common/synthetic_frf.h"
 
 namespace aeromu::diagnosis {
 namespace {
@@ -32,25 +31,9 @@ const CandidateResult* FindCandidate(const DiagnosisResult& r, const std::string
 // FRFs of `model` at 6/9/12/14 m/s, 0.5-15 Hz, with complex Gaussian noise of
 // the Bendat-Piersol size for coherence g2 and N averages.
 std::vector<io::MeasuredFrfRow> Synthetic(const aeroelastic::WingModel& model, double g2, int N, unsigned seed) {
-  auto ws = aeroelastic::BuildWingSystem(model, "", nullptr, {});
-  EXPECT_TRUE(ws.ok());
   std::vector<double> f;
   for (double x = 0.5; x <= 15.0 + 1e-9; x += 0.1) f.push_back(x);
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n01(0.0, 1.0);
-  std::vector<io::MeasuredFrfRow> rows;
-  for (double u : {6.0, 9.0, 12.0, 14.0}) {
-    auto frf = aeroelastic::ComputeFrf(ws->system, u, f);
-    EXPECT_TRUE(frf.ok());
-    for (int s = 0; s < frf->g.rows(); ++s)
-      for (std::size_t i = 0; i < f.size(); ++i) {
-        const std::complex<double> g = frf->g(s, static_cast<Eigen::Index>(i));
-        const double sigma = BendatPiersolSigma(g, g2, N) / std::sqrt(2.0);  // per component
-        const std::complex<double> e(sigma * n01(rng), sigma * n01(rng));
-        rows.push_back({u, f[i], frf->sensor_names[s], (g + e).real(), (g + e).imag(), g2});
-      }
-  }
-  return rows;
+  return testing::SyntheticFrfRows(model, {6.0, 9.0, 12.0, 14.0}, f, g2, N, seed);
 }
 
 // Each truth value inside its candidate's 95 % interval, in parameter order.
