@@ -13,7 +13,6 @@
 #include <ctime>
 #include <fstream>
 #include <sstream>
-#include <random>
 #include <thread>
 
 #include "core/aeroelastic/frequency_response.h"
@@ -21,6 +20,7 @@
 #include "core/diagnosis/diagnose.h"
 #include "core/io/model_file.h"
 #include "tests/bench/server_binary.h"  // before server_process.h
+#include "tests/common/synthetic_frf_rows.h"
 #include "client/client.h"
 #include "jobs/job.h"
 #include "tests/integration/server_process.h"
@@ -39,24 +39,11 @@ const std::vector<io::MeasuredFrfRow>& Data() {
   static const std::vector<io::MeasuredFrfRow> rows = [] {
     aeroelastic::WingModel truth = Kth();
     for (auto& s : truth.structure.sensors) s.delay_s = 0.005;
-    auto ws = aeroelastic::BuildWingSystem(truth, "", nullptr, {});
-    if (!ws.ok()) std::abort();
     std::vector<double> f;
     for (int i = 0; i < 391; ++i) f.push_back(0.5 + i * 14.5 / 390.0);
-    std::mt19937 rng(3);
-    std::normal_distribution<double> n01;
-    std::vector<io::MeasuredFrfRow> out;
-    for (double u : {6.0, 9.0, 12.0, 14.0}) {
-      auto frf = aeroelastic::ComputeFrf(ws->system, u, f);
-      if (!frf.ok()) std::abort();
-      for (int s = 0; s < frf->g.rows(); ++s)
-        for (std::size_t i = 0; i < f.size(); ++i) {
-          const std::complex<double> g = frf->g(s, static_cast<Eigen::Index>(i));
-          const double e = diagnosis::BendatPiersolSigma(g, 0.9, 29) / std::sqrt(2.0);
-          out.push_back({u, f[i], frf->sensor_names[s], g.real() + e * n01(rng), g.imag() + e * n01(rng), 0.9});
-        }
-    }
-    return out;
+    auto out = testing::MakeSyntheticFrfRows(truth, {6.0, 9.0, 12.0, 14.0}, f, 0.9, 29, 3);
+    if (!out.ok()) std::abort();
+    return std::move(out).value();
   }();
   return rows;
 }

@@ -1,21 +1,12 @@
-// Measured-FRF rows of a model for tests: its exact FRFs at the given speeds and
-// frequencies plus seeded complex Gaussian noise of the Bendat-Piersol size for
-// coherence g2 and N averages (sigma / sqrt 2 per component, drawn real then
-// imaginary at each point, speed by speed, sensor by sensor). Empty on a failure,
-// which the EXPECTs report.
+// Measured-FRF rows of a model for tests (synthetic_frf_rows.h); a failure is an
+// EXPECT failure and gives no rows.
 #pragma once
 
-#include <cmath>
-#include <complex>
-#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "core/aeroelastic/frequency_response.h"
-#include "core/aeroelastic/wing_system.h"
-#include "core/diagnosis/measured_data.h"
-#include "core/io/measured_frf.h"
+#include "tests/common/synthetic_frf_rows.h"
 
 namespace aeromu::testing {
 
@@ -23,24 +14,9 @@ inline std::vector<io::MeasuredFrfRow> SyntheticFrfRows(const aeroelastic::WingM
                                                         const std::vector<double>& speeds_m_s,
                                                         const std::vector<double>& f_hz, double g2, int N,
                                                         unsigned seed) {
-  auto ws = aeroelastic::BuildWingSystem(model, "", nullptr, {});
-  EXPECT_TRUE(ws.ok()) << ws.status();
-  if (!ws.ok()) return {};
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n01;
-  std::vector<io::MeasuredFrfRow> rows;
-  for (double u : speeds_m_s) {
-    auto frf = aeroelastic::ComputeFrf(ws->system, u, f_hz);
-    EXPECT_TRUE(frf.ok()) << frf.status();
-    if (!frf.ok()) return {};
-    for (int s = 0; s < frf->g.rows(); ++s)
-      for (std::size_t i = 0; i < f_hz.size(); ++i) {
-        const std::complex<double> g = frf->g(s, static_cast<Eigen::Index>(i));
-        const double e = diagnosis::BendatPiersolSigma(g, g2, N) / std::sqrt(2.0);
-        rows.push_back({u, f_hz[i], frf->sensor_names[s], g.real() + e * n01(rng), g.imag() + e * n01(rng), g2});
-      }
-  }
-  return rows;
+  auto rows = MakeSyntheticFrfRows(model, speeds_m_s, f_hz, g2, N, seed);
+  EXPECT_TRUE(rows.ok()) << rows.status();
+  return rows.ok() ? std::move(rows).value() : std::vector<io::MeasuredFrfRow>{};
 }
 
 }  // namespace aeromu::testing
