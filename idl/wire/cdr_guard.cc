@@ -219,10 +219,8 @@ bool ReadWouldAbort(const ddsi_serdata* sample, const dds_topic_descriptor* desc
   bool abort = false;
   // The encapsulation identifier, big-endian on the wire: 0x0008/0x0009 = D_CDR2 BE/LE
   // (delimited XCDR2, the encoding of @appendable types; q_protocol.h).
-  if (ref.iov_len >= 8 && bytes[0] == 0 && (bytes[1] == 0x08 || bytes[1] == 0x09)) {
-    const CdrReadCheck c = CheckCdrForRead(desc->m_ops, bytes + 4, static_cast<uint32_t>(ref.iov_len - 4));
-    abort = c == CdrReadCheck::kWouldAbort || c == CdrReadCheck::kPastTheEnd;
-  }
+  if (ref.iov_len >= 8 && bytes[0] == 0 && (bytes[1] == 0x08 || bytes[1] == 0x09))
+    abort = MustDrop(CheckCdrForRead(desc->m_ops, bytes + 4, static_cast<uint32_t>(ref.iov_len - 4)));
   ddsi_serdata_to_ser_unref(held, &ref);
   return abort;
 }

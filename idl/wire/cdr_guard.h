@@ -24,6 +24,9 @@ enum class CdrReadCheck {
   kUnknown,     ///< An op this guard does not model (the read goes ahead).
 };
 
+/// The verdicts on which the reader drops a sample instead of reading it.
+inline bool MustDrop(CdrReadCheck c) { return c == CdrReadCheck::kWouldAbort || c == CdrReadCheck::kPastTheEnd; }
+
 /// `ops`: the topic descriptor's m_ops; `data`, `size`: the sample's whole XCDR2
 /// body (after the 4-byte encapsulation header), normalised to native byte order.
 /// A member that starts inside its DHEADER's extent is read whole, as Cyclone does.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "idl/wire/cdr_guard.h"
@@ -33,20 +34,27 @@ class CdrType {
     st_.write_encoding_version = kXcdr2;
   }
 
+  /// Cyclone's dds_stream_normalize of `bytes` in place (as a key with `just_key`):
+  /// false if Cyclone would drop them; `actual` is the size it accounts for.
+  bool Normalise(std::vector<unsigned char>& bytes, bool just_key, uint32_t* actual) const {
+    if (bytes.empty() || bytes.size() > UINT32_MAX) return false;  // an empty vector's data() may be null
+    return dds_stream_normalize(bytes.data(), static_cast<uint32_t>(bytes.size()), false, kXcdr2, &st_, just_key,
+                                actual);
+  }
+
+  /// The reader's guard on normalised `bytes`, all of them (idl/wire/cdr_guard.h).
+  aeromu::wire::CdrReadCheck Check(const std::vector<unsigned char>& bytes) const {
+    return aeromu::wire::CheckCdrForRead(desc_.m_ops, bytes.data(), static_cast<uint32_t>(bytes.size()));
+  }
+
   /// Normalises (validates, in place) and reads `bytes` into a zeroed `sample`
   /// of the descriptor's size; false if Cyclone would drop the sample or, with
   /// `guard`, the aeromu reader would (idl/wire/cdr_guard.h: its read would abort
   /// or run past the end).
   bool Read(std::vector<unsigned char>& bytes, void* sample, bool guard = true) const {
     uint32_t actual = 0;
-    if (bytes.empty() || bytes.size() > UINT32_MAX) return false;  // an empty vector's data() may be null
-    if (!dds_stream_normalize(bytes.data(), static_cast<uint32_t>(bytes.size()), false, kXcdr2, &st_, false, &actual))
-      return false;
-    if (guard) {
-      using aeromu::wire::CdrReadCheck;
-      const CdrReadCheck c = aeromu::wire::CheckCdrForRead(desc_.m_ops, bytes.data(), static_cast<uint32_t>(bytes.size()));
-      if (c == CdrReadCheck::kWouldAbort || c == CdrReadCheck::kPastTheEnd) return false;
-    }
+    if (!Normalise(bytes, false, &actual)) return false;
+    if (guard && aeromu::wire::MustDrop(Check(bytes))) return false;
     dds_istream_t is;
     dds_istream_init(&is, actual, bytes.data(), kXcdr2);
     dds_stream_read_sample(&is, sample, &st_);
@@ -58,9 +66,7 @@ class CdrType {
   /// `bytes` and extract the key from it; false if Cyclone would drop the sample there.
   bool ExtractKey(std::vector<unsigned char> bytes) const {
     uint32_t actual = 0;
-    if (bytes.empty() || bytes.size() > UINT32_MAX) return false;
-    if (!dds_stream_normalize(bytes.data(), static_cast<uint32_t>(bytes.size()), false, kXcdr2, &st_, false, &actual))
-      return false;
+    if (!Normalise(bytes, false, &actual)) return false;
     dds_istream_t is;
     dds_istream_init(&is, actual, bytes.data(), kXcdr2);
     dds_ostream_t os;
@@ -76,9 +82,7 @@ class CdrType {
   /// as the receive path and a take of the invalid sample do.
   bool ReadKey(std::vector<unsigned char> bytes, void* sample) const {
     uint32_t actual = 0;
-    if (bytes.empty() || bytes.size() > UINT32_MAX) return false;
-    if (!dds_stream_normalize(bytes.data(), static_cast<uint32_t>(bytes.size()), false, kXcdr2, &st_, true, &actual))
-      return false;
+    if (!Normalise(bytes, true, &actual)) return false;
     dds_istream_t is;
     dds_istream_init(&is, actual, bytes.data(), kXcdr2);
     dds_ostream_t os;
@@ -103,9 +107,23 @@ class CdrType {
     return out;
   }
 
+  /// `body` (a whole sample) cut back as an older peer sends one, the bytes ending
+  /// where a shorter DHEADER says, for every DHEADER at which the guard says the read
+  /// would abort; longest first, each after a D_CDR2_LE encapsulation header.
+  std::vector<std::vector<unsigned char>> CutsThatWouldAbort(const std::vector<unsigned char>& body) const {
+    std::vector<std::vector<unsigned char>> cuts;
+    for (uint32_t d = body.size() >= 8 ? static_cast<uint32_t>(body.size()) - 4 : 0; d > 0; --d) {
+      std::vector<unsigned char> cut = {0x00, 0x09, 0x00, 0x00};  // D_CDR2_LE
+      cut.insert(cut.end(), body.begin(), body.begin() + 4 + d);
+      std::memcpy(cut.data() + 4, &d, 4);
+      if (aeromu::wire::CheckCdrForRead(desc_.m_ops, cut.data() + 4, d + 4) == aeromu::wire::CdrReadCheck::kWouldAbort)
+        cuts.push_back(std::move(cut));
+    }
+    return cuts;
+  }
+
   void Free(void* sample) const { dds_stream_free_sample(sample, desc_.m_ops); }
 
-  const ddsi_sertype_default& sertype() const { return st_; }
 
  private:
   const dds_topic_descriptor_t& desc_;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "idl/wire/values.h"
@@ -56,35 +57,39 @@ bool CycloneReads(std::vector<unsigned char> bytes) {
   return ok;
 }
 
-// Every top-level DHEADER from 0 to the whole body: the guard's answer is what Cyclone does.
+// `bytes`, a variant of a whole sample: if normalisation accepts them, the guard's answer
+// (on the whole buffer: a member that starts inside its DHEADER's extent is read whole)
+// is what Cyclone does, read in process or an abort in a death test.
+template <typename V>
+void ExpectGuardIsCyclone(const std::vector<unsigned char>& bytes, const std::string& what, int* aborts, int* safe) {
+  const fuzz::CdrType type(*WireTraits<V>::Descriptor());
+  std::vector<unsigned char> probe = bytes;
+  uint32_t actual = 0;
+  if (!type.Normalise(probe, false, &actual)) return;  // Cyclone drops it itself
+  const CdrReadCheck c = type.Check(probe);
+  ASSERT_TRUE(c == CdrReadCheck::kSafe || c == CdrReadCheck::kWouldAbort) << what;
+  if (c == CdrReadCheck::kSafe) {
+    EXPECT_TRUE(CycloneReads<V>(bytes)) << what;
+    ++*safe;
+  } else {
+    EXPECT_DEATH(CycloneReads<V>(bytes), "") << what;
+    ++*aborts;
+  }
+}
+
+// Every top-level DHEADER from 0 to the whole body.
 template <typename V>
 void EveryTruncation(const V& value, int* aborts, int* safe) {
   const std::vector<unsigned char> full = Serialised(value);
   ASSERT_GE(full.size(), 8u);
-  ASSERT_EQ(CheckCdrForRead(WireTraits<V>::Descriptor()->m_ops, full.data(), static_cast<uint32_t>(full.size())),
-            CdrReadCheck::kSafe);
+  ASSERT_EQ(fuzz::CdrType(*WireTraits<V>::Descriptor()).Check(full), CdrReadCheck::kSafe);
   uint32_t dheader = 0;
   std::memcpy(&dheader, full.data(), 4);
   ASSERT_EQ(dheader, full.size() - 4);
   for (uint32_t d = 0; d <= dheader; ++d) {
     std::vector<unsigned char> bytes = full;
     std::memcpy(bytes.data(), &d, 4);
-    std::vector<unsigned char> probe = bytes;
-    uint32_t actual = 0;
-    if (!dds_stream_normalize(probe.data(), static_cast<uint32_t>(probe.size()), false, fuzz::kXcdr2,
-                              &fuzz::CdrType(*WireTraits<V>::Descriptor()).sertype(), false, &actual))
-      continue;  // Cyclone drops it itself
-    // The whole buffer: a member that starts inside the DHEADER's extent is read whole.
-    const CdrReadCheck c =
-        CheckCdrForRead(WireTraits<V>::Descriptor()->m_ops, probe.data(), static_cast<uint32_t>(probe.size()));
-    ASSERT_TRUE(c == CdrReadCheck::kSafe || c == CdrReadCheck::kWouldAbort) << "DHEADER " << d;
-    if (c == CdrReadCheck::kSafe) {
-      EXPECT_TRUE(CycloneReads<V>(bytes)) << "DHEADER " << d;
-      ++*safe;
-    } else {
-      EXPECT_DEATH(CycloneReads<V>(bytes), "") << "DHEADER " << d;
-      ++*aborts;
-    }
+    ASSERT_NO_FATAL_FAILURE(ExpectGuardIsCyclone<V>(bytes, "DHEADER " + std::to_string(d), aborts, safe));
   }
 }
 
@@ -106,11 +111,10 @@ TEST(CdrGuard, JobRequestTruncationsAbortExactlyWhereTheGuardSays) {
 }
 
 // Every aligned 32-bit word (a nested DHEADER or sequence length among them) set to small
-// values and to its own value less 4 and 8: wherever normalisation accepts, guard = Cyclone.
+// values and to its own value less 4 and 8.
 template <typename V>
 void EveryWordShortened(const V& value, int* aborts, int* safe) {
   const std::vector<unsigned char> full = Serialised(value);
-  const fuzz::CdrType type(*WireTraits<V>::Descriptor());
   for (std::size_t o = 0; o + 4 <= full.size(); o += 4) {
     uint32_t w = 0;
     std::memcpy(&w, full.data() + o, 4);
@@ -118,21 +122,8 @@ void EveryWordShortened(const V& value, int* aborts, int* safe) {
       if (v >= w) continue;
       std::vector<unsigned char> bytes = full;
       std::memcpy(bytes.data() + o, &v, 4);
-      std::vector<unsigned char> probe = bytes;
-      uint32_t actual = 0;
-      if (!dds_stream_normalize(probe.data(), static_cast<uint32_t>(probe.size()), false, fuzz::kXcdr2,
-                                &type.sertype(), false, &actual))
-        continue;
-      const CdrReadCheck c =
-          CheckCdrForRead(WireTraits<V>::Descriptor()->m_ops, probe.data(), static_cast<uint32_t>(probe.size()));
-      ASSERT_TRUE(c == CdrReadCheck::kSafe || c == CdrReadCheck::kWouldAbort) << "word " << o << " = " << v;
-      if (c == CdrReadCheck::kSafe) {
-        EXPECT_TRUE(CycloneReads<V>(bytes)) << "word " << o << " = " << v;
-        ++*safe;
-      } else {
-        EXPECT_DEATH(CycloneReads<V>(bytes), "") << "word " << o << " = " << v;
-        ++*aborts;
-      }
+      ASSERT_NO_FATAL_FAILURE(
+          ExpectGuardIsCyclone<V>(bytes, "word " + std::to_string(o) + " = " + std::to_string(v), aborts, safe));
     }
   }
 }
@@ -150,38 +141,34 @@ TEST(CdrGuard, ShortenedWordsAnywhereAbortExactlyWhereTheGuardSays) {
   std::printf("shortened words: %d abort, %d read\n", aborts, safe);
 }
 
+// A reproducer of the replayed corpus (tests/fuzz/corpus/wire): its topic selector and body.
+std::pair<unsigned char, std::vector<unsigned char>> Reproducer(const std::string& name) {
+  std::ifstream f(std::string(AEROMU_SOURCE_DIR) + "/tests/fuzz/corpus/wire/" + name, std::ios::binary);
+  EXPECT_TRUE(f) << name << " missing";
+  std::vector<unsigned char> in((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  if (in.empty()) return {0, {}};
+  return {in[0], std::vector<unsigned char>(in.begin() + 1, in.end())};
+}
+
 // What fuzz_wire found: a 13-byte JobResult with DHEADER 0.
 TEST(CdrGuard, TheFuzzersReproducerIsCaught) {
-  std::ifstream f(std::string(AEROMU_SOURCE_DIR) + "/tests/fuzz/corpus/wire/cyclone-0.10-read-abort-jobresult",
-                  std::ios::binary);
-  ASSERT_TRUE(f) << "reproducer missing";
-  std::vector<unsigned char> in((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  ASSERT_EQ(in.size(), 14u);
-  ASSERT_EQ(in[0] & 1, 1);  // the JobResult topic
-  std::vector<unsigned char> bytes(in.begin() + 1, in.end());
-  EXPECT_EQ(CheckCdrForRead(aeromu_JobResult_desc.m_ops, bytes.data(), static_cast<uint32_t>(bytes.size())),
-            CdrReadCheck::kWouldAbort);
+  const auto [selector, bytes] = Reproducer("cyclone-0.10-read-abort-jobresult");
+  ASSERT_EQ(bytes.size(), 13u);
+  ASSERT_EQ(selector & 1, 1);  // the JobResult topic
+  EXPECT_EQ(fuzz::CdrType(aeromu_JobResult_desc).Check(bytes), CdrReadCheck::kWouldAbort);
 }
 
 // What fuzz_wire found next, once the guard let it past the abort: a request that
 // normalisation accepts and whose read copies 512 bytes past the end of its 2831
 // (AddressSanitizer, heap-buffer-overflow inside dds_stream_read_sample).
 TEST(CdrGuard, TheFuzzersOverReadIsCaught) {
-  std::ifstream f(std::string(AEROMU_SOURCE_DIR) + "/tests/fuzz/corpus/wire/cyclone-0.10-read-overread-jobrequest",
-                  std::ios::binary);
-  ASSERT_TRUE(f) << "reproducer missing";
-  std::vector<unsigned char> in((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  ASSERT_EQ(in.size(), 2832u);
-  ASSERT_EQ(in[0] & 1, 0);  // the JobRequest topic
-  std::vector<unsigned char> bytes(in.begin() + 1, in.end());
+  auto [selector, bytes] = Reproducer("cyclone-0.10-read-overread-jobrequest");
+  ASSERT_EQ(bytes.size(), 2831u);
+  ASSERT_EQ(selector & 1, 0);  // the JobRequest topic
   const fuzz::CdrType type(aeromu_JobRequest_desc);
-  std::vector<unsigned char> probe = bytes;
   uint32_t actual = 0;
-  ASSERT_TRUE(dds_stream_normalize(probe.data(), static_cast<uint32_t>(probe.size()), false, fuzz::kXcdr2,
-                                   &type.sertype(), false, &actual))
-      << "Cyclone now refuses it itself: the premise changed";
-  EXPECT_EQ(CheckCdrForRead(aeromu_JobRequest_desc.m_ops, probe.data(), static_cast<uint32_t>(probe.size())),
-            CdrReadCheck::kPastTheEnd);
+  ASSERT_TRUE(type.Normalise(bytes, false, &actual)) << "Cyclone now refuses it itself: the premise changed";
+  EXPECT_EQ(type.Check(bytes), CdrReadCheck::kPastTheEnd);
 }
 
 }  // namespace

@@ -22,8 +22,8 @@
 #include <thread>
 #include <vector>
 
-#include "idl/wire/cdr_guard.h"
 #include "idl/wire/wire.h"
+#include "tests/common/raw_sample.h"
 #include "tests/fuzz/cdr_type.h"
 
 // Cyclone 0.10.2 leaks a 256-byte serialisation buffer when dds_write fails on
@@ -314,18 +314,10 @@ TEST(WireLoopback, ASampleThatWouldAbortCycloneIsDroppedNotRead) {
     ASSERT_TRUE(reader->WaitForWriters(1, kWait).ok());
 
     // The topic's sertype, from a sample of its own read back serialised on the client side.
-    auto probe = Reader<JobRequestValue>::Create(*client, *client_topic, JobRequestReaderQos());
-    ASSERT_TRUE(probe.ok());
     JobRequestValue first;
     first.header = {UniqueClientId(), 1, ""};
-    ASSERT_TRUE(writer->Write(first).ok());
-    ddsi_serdata* own = nullptr;
-    dds_sample_info_t info;
-    for (int i = 0; i < 200 && dds_takecdr(probe->handle(), &own, 1, &info, DDS_ANY_STATE) <= 0; ++i)
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    ASSERT_NE(own, nullptr);
-    const struct ddsi_sertype* st = own->type;
-    ddsi_serdata_unref(own);
+    auto st = testing::TopicSertype(*client, *client_topic, *writer, first);
+    ASSERT_TRUE(st.ok()) << st.status();
     // A whole request (delimited XCDR2, little-endian) whose DHEADER is cut back until it leaves out a
     // nested struct but still holds the key (a sample without its key Cyclone drops itself).
     CSample<aeromu_JobRequest> c;
@@ -335,26 +327,15 @@ TEST(WireLoopback, ASampleThatWouldAbortCycloneIsDroppedNotRead) {
     std::vector<unsigned char> bytes = {0x00, 0x09, 0x00, 0x00};  // D_CDR2_LE
     bytes.insert(bytes.end(), body.begin(), body.end());
     {
-      ddsrt_iovec_t iov;
-      iov.iov_base = bytes.data();
-      iov.iov_len = bytes.size();
-      ddsi_serdata* whole = ddsi_serdata_from_ser_iov(st, SDK_DATA, 1, &iov, bytes.size());
-      ASSERT_NE(whole, nullptr) << "the whole sample is refused";
-      ddsi_serdata_unref(whole);
+      auto whole = testing::SerdataOf(*st, bytes);
+      ASSERT_TRUE(whole.ok()) << "the whole sample is refused";
+      ddsi_serdata_unref(*whole);
     }
     // As an older peer sends it: the bytes end where the DHEADER says.
-    ddsi_serdata* sd = nullptr;
-    for (uint32_t d = static_cast<uint32_t>(body.size()) - 4; d > 0 && !sd; --d) {
-      std::vector<unsigned char> cut(bytes.begin(), bytes.begin() + 8 + d);
-      std::memcpy(cut.data() + 4, &d, 4);
-      if (CheckCdrForRead(aeromu_JobRequest_desc.m_ops, cut.data() + 4, d + 4) != CdrReadCheck::kWouldAbort) continue;
-      ddsrt_iovec_t iov;
-      iov.iov_base = cut.data();
-      iov.iov_len = cut.size();
-      sd = ddsi_serdata_from_ser_iov(st, SDK_DATA, 1, &iov, cut.size());
-    }
-    ASSERT_NE(sd, nullptr) << "no truncation both accepted by Cyclone and caught by the guard";
-    ASSERT_EQ(dds_writecdr(writer->handle(), sd), DDS_RETCODE_OK);
+    Status sent(StatusCode::kFailedPrecondition, "no truncation both accepted by Cyclone and caught by the guard");
+    for (const auto& cut : fuzz::CdrType(aeromu_JobRequest_desc).CutsThatWouldAbort(body))
+      if ((sent = testing::WriteSerialised(*writer, *st, cut)).ok()) break;
+    ASSERT_TRUE(sent.ok()) << sent;
 
     const std::string client_id = UniqueClientId();
     JobRequestValue good;

@@ -34,6 +34,7 @@
 
 #include "core/common/status.h"
 #include "idl/wire/wire.h"
+#include "tests/common/raw_sample.h"
 
 extern "C" char** environ;  // NOLINT
 
@@ -230,28 +231,13 @@ class TestClient {
   /// Publishes `bytes` (a 4-byte encapsulation header, then the CDR body) on the
   /// request topic as they are: what a foreign or hostile peer can put on the wire.
   Status SendSerialised(const std::vector<unsigned char>& bytes) {
-    // The topic's sertype, from a sample of our own read back serialised (an unaddressed
-    // modes request to no server, which every server ignores).
-    AEROMU_ASSIGN_OR_RETURN(auto probe, wire::Reader<wire::JobRequestValue>::Create(*participant_, *request_topic_,
-                                                                                     wire::JobRequestReaderQos()));
-    wire::JobRequestValue own;
-    own.header = NextHeader("no-such-server");
-    own.job.kind = jobs::JobKind::kModes;
-    AEROMU_RETURN_IF_ERROR(writer_->Write(own));
-    ddsi_serdata* sample = nullptr;
-    dds_sample_info_t info;
-    for (int i = 0; i < 500 && dds_takecdr(probe.handle(), &sample, 1, &info, DDS_ANY_STATE) <= 0; ++i)
-      std::this_thread::sleep_for(10ms);
-    if (!sample) return Status(StatusCode::kDeadlineExceeded, "SendSerialised: our own sample never came back");
-    const ddsi_sertype* type = sample->type;
-    ddsrt_iovec_t iov;
-    iov.iov_base = const_cast<unsigned char*>(bytes.data());
-    iov.iov_len = bytes.size();
-    ddsi_serdata* raw = ddsi_serdata_from_ser_iov(type, SDK_DATA, 1, &iov, bytes.size());
-    ddsi_serdata_unref(sample);
-    if (!raw) return Status(StatusCode::kInvalidArgument, "SendSerialised: Cyclone refuses these bytes itself");
-    const dds_return_t rc = dds_writecdr(writer_->handle(), raw);
-    return rc == DDS_RETCODE_OK ? Status::Ok() : Status(StatusCode::kInternal, "dds_writecdr failed");
+    if (!request_type_) {  // once: an unaddressed modes request to no server, which every server ignores
+      wire::JobRequestValue own;
+      own.header = NextHeader("no-such-server");
+      own.job.kind = jobs::JobKind::kModes;
+      AEROMU_ASSIGN_OR_RETURN(request_type_, TopicSertype(*participant_, *request_topic_, *writer_, own));
+    }
+    return WriteSerialised(*writer_, request_type_, bytes);
   }
   Status Cancel(const wire::JobRequestValue& request) { return writer_->Dispose(request); }
   Status Done(const wire::JobRequestValue& request) { return writer_->Unregister(request); }
@@ -353,6 +339,7 @@ class TestClient {
   std::optional<wire::Topic<wire::ServerStatusValue>> status_topic_;
   std::optional<wire::Publisher> publisher_;
   std::optional<wire::Writer<wire::JobRequestValue>> writer_;
+  const ddsi_sertype* request_type_ = nullptr;  ///< SendSerialised's, found on first use
   std::optional<wire::Subscriber> subscriber_;
   std::optional<wire::Reader<wire::JobResultValue>> results_;
   std::optional<wire::Reader<wire::JobProgressValue>> progress_;

@@ -5,14 +5,12 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <limits>
 
 #include <nlohmann/json.hpp>
 
 #include "core/io/model_file.h"
 #include "jobs/run_job.h"
-#include "idl/wire/cdr_guard.h"
 #include "tests/fuzz/cdr_type.h"
 #include "tests/integration/server_process.h"
 
@@ -271,14 +269,9 @@ TEST(ServerProcess, ARequestThatWouldAbortCycloneDoesNotStopTheServer) {
   const std::vector<unsigned char> body = fuzz::CdrType(aeromu_JobRequest_desc).Write(&c.c());
   ASSERT_GE(body.size(), 8u);
   Status sent(StatusCode::kFailedPrecondition, "no truncation both accepted by Cyclone and caught by the guard");
-  for (uint32_t d = static_cast<uint32_t>(body.size()) - 4; d > 0 && !sent.ok(); --d) {
-    std::vector<unsigned char> cut = {0x00, 0x09, 0x00, 0x00};  // D_CDR2_LE
-    cut.insert(cut.end(), body.begin(), body.begin() + 4 + d);
-    std::memcpy(cut.data() + 4, &d, 4);
-    if (wire::CheckCdrForRead(aeromu_JobRequest_desc.m_ops, cut.data() + 4, d + 4) != wire::CdrReadCheck::kWouldAbort)
-      continue;
-    sent = f.client->SendSerialised(cut);
-    if (sent.code() == StatusCode::kInvalidArgument) continue;  // Cyclone refuses this cut itself
+  for (const auto& cut : fuzz::CdrType(aeromu_JobRequest_desc).CutsThatWouldAbort(body)) {
+    sent = f.client->SendSerialised(cut);  // kInvalidArgument: Cyclone refuses this cut itself
+    if (sent.ok()) break;
   }
   ASSERT_TRUE(sent.ok()) << sent;
   ExpectAnswersModes(f);
