@@ -128,8 +128,10 @@ Status RunDiagnose(const DiagnoseArgs& a, std::ostream& out, std::ostream& err) 
     std::string header = "Written by aeromu diagnose: " + a.model + " plus";
     for (const auto& e : r.written_effects) header += " " + e;
     if (r.written_effects.empty()) header += " no effect";
-    if (r.effects == std::vector<std::string>{"unexplained"})
-      header += r.written_effects.empty() ? "; the data are unexplained" : "; the data are unexplained, this is a partial fix";
+    if (r.partial_fix())
+      header += "; the data are unexplained, this is a partial fix";
+    else if (r.effects == std::vector<std::string>{"unexplained"})
+      header += "; the data are unexplained";
     header += " (data " + a.data + ")";
     AEROMU_RETURN_IF_ERROR(io::WriteModelFile(r.updated_model, a.write_model, header));
   }
@@ -141,7 +143,7 @@ Status RunDiagnose(const DiagnoseArgs& a, std::ostream& out, std::ostream& err) 
   } else {    out << "model: " << r.model_name << " (" << r.theory << ")\n";
     out << "diagnosis:";
     for (const auto& e : r.effects) out << " " << e;
-    if (r.effects == std::vector<std::string>{"unexplained"} && !r.written_effects.empty()) {
+    if (r.partial_fix()) {
       out << " (model written with the partial fix";
       for (const auto& e : r.written_effects) out << " " << e;
       out << ")";

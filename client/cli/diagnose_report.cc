@@ -203,7 +203,7 @@ Status WriteReport(const std::string& dir, const diagnosis::DiagnosisResult& r, 
   md << "Selected explanation: **";
   for (std::size_t i = 0; i < r.effects.size(); ++i) md << (i ? " + " : "") << r.effects[i];
   md << "**";
-  if (r.effects == std::vector<std::string>{"unexplained"} && !r.written_effects.empty()) {
+  if (r.partial_fix()) {
     md << "; the model is written with the best fix as a partial one:";
     for (const auto& e : r.written_effects) md << " " << e;
   }

@@ -395,7 +395,7 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     }
     c.evidence.push_back("chi2_eff per point " + Fmt((f.chi2_train + f.chi2_holdout) / n_all) + " (none " +
                          Fmt(chi2_none) + "), score " + Fmt(S[i] - s_min, 3) + " above the best");
-    c.evidence.push_back("held-out chi2 of the fit " + Fmt(c.held_out_chi2) + " (none " + Fmt(held_mean(done[0])) + ")");
+    c.evidence.push_back("held-out chi2 of the fit " + Fmt(c.held_out_chi2) + " (none " + Fmt(held_none) + ")");
     if (o.measured_flutter && o.flutter_speed_sigma > 0.0)
       c.evidence.push_back("its written model flutters at " +
                            (std::isfinite(flutter_speed[i]) ? Fmt(flutter_speed[i]) + " m/s" : std::string("no speed in range")) +

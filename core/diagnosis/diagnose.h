@@ -155,6 +155,10 @@ struct DiagnosisResult {
   /// The effects the written model carries: `effects` (none for `none`), or with
   /// `unexplained` the partial fix (see DiagnosisOptions::partial_fix_share) or none.
   std::vector<std::string> written_effects;
+  /// `unexplained`, and the written model carries the best fix all the same.
+  bool partial_fix() const {
+    return effects == std::vector<std::string>{"unexplained"} && !written_effects.empty();
+  }
   std::vector<FailedFit> failed_fits;          ///< Singles and pairs whose fit failed.
   // HOW FAR (held-out speeds, the model FRF as `aeromu frf` gives it)
   aeroelastic::WingModel updated_model;

@@ -45,6 +45,16 @@ void ExpectWithinIntervals(const CandidateResult& c, const std::vector<double>& 
   }
 }
 
+// `none` and every single, in the order ConcludeDiagnosis takes them (as Diagnose does),
+// so that one set of fits can be concluded under several options.
+void NoneAndSingles(const DiagnosisSetup& setup, const DiagnosisOptions& o, std::vector<FitResult>* fits) {
+  auto none = FitNone(setup, o);
+  ASSERT_TRUE(none.ok()) << none.status();
+  SingleFits singles = FitSingles(setup, *none, o, 0, o.candidates.size());
+  *fits = {*none};
+  fits->insert(fits->end(), singles.fits.begin(), singles.fits.end());
+}
+
 DiagnosisOptions Options() {
   DiagnosisOptions o;
   o.data.averages = 29;
@@ -87,11 +97,8 @@ TEST(Diagnose, AMeasuredFlutterPointScoresEachWrittenModelsFlutterSpeed) {
   o.mu_val_points_per_cell = 0;
   auto setup = SetUpDiagnosis(m, Synthetic(m, 0.95, 29, 7), o);
   ASSERT_TRUE(setup.ok()) << setup.status();
-  auto none = FitNone(*setup, o);
-  ASSERT_TRUE(none.ok()) << none.status();
-  SingleFits singles = FitSingles(*setup, *none, o, 0, o.candidates.size());
-  std::vector<FitResult> fits = {*none};
-  fits.insert(fits.end(), singles.fits.begin(), singles.fits.end());
+  std::vector<FitResult> fits;
+  ASSERT_NO_FATAL_FAILURE(NoneAndSingles(*setup, o, &fits));
   auto without = ConcludeDiagnosis(*setup, fits, o);
   ASSERT_TRUE(without.ok()) << without.status();
   // Measured 10 % below the nominal's flutter speed: `none` pays (ln 0.9)^2 / (2 0.015^2) / 24 = 1.028.
@@ -416,11 +423,8 @@ TEST(Diagnose, UnexplainedDataWriteTheBestFixWhenTheHeldOutSpeedAndTheFlutterPoi
   for (double u = 12.0; u <= 24.0 + 1e-9; u += 0.25) o.flutter_speeds_m_s.push_back(u);
   auto setup = SetUpDiagnosis(Kth(), rows, o);
   ASSERT_TRUE(setup.ok()) << setup.status();
-  auto none = FitNone(*setup, o);
-  ASSERT_TRUE(none.ok()) << none.status();
-  SingleFits singles = FitSingles(*setup, *none, o, 0, o.candidates.size());
-  std::vector<FitResult> fits = {*none};
-  fits.insert(fits.end(), singles.fits.begin(), singles.fits.end());
+  std::vector<FitResult> fits;
+  ASSERT_NO_FATAL_FAILURE(NoneAndSingles(*setup, o, &fits));
   const std::size_t masses = Kth().structure.point_masses.size();  // the model's own fittings
 
   auto frf_only = ConcludeDiagnosis(*setup, fits, o);
