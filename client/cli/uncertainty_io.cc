@@ -9,7 +9,7 @@ Status ReadUncertaintyInto(const std::string& path, jobs::JobRequest* r) {
   AEROMU_ASSIGN_OR_RETURN(const std::string text, io::ReadTextFile(path, io::kMaxModelFileBytes));
   AEROMU_ASSIGN_OR_RETURN(const aeroelastic::WingModel model, io::ParseModel(r->model_toml, r->model_source));
   // The job layer's counts (jobs/robust_jobs.cc): the end plate adds a constant tip term.
-  const int M = model.structure.modes, N = model.aero.terms + (model.aero.end_plate_height_m > 0.0 ? 1 : 0);
+  const int M = model.structure.KeptModes(), N = model.aero.terms + (model.aero.end_plate_height_m > 0.0 ? 1 : 0);
   StatusOr<io::UncertaintyFile> parsed = io::ParseUncertaintyFile(text, M, N, path);
   if (!parsed.ok()) return Status(parsed.status().code(), "--uncertainty: " + parsed.status().message());
   const io::UncertaintyFile& f = *parsed;

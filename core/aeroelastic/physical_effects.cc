@@ -12,6 +12,11 @@ std::vector<std::pair<std::string, std::vector<double>>> ActiveEffects(const Win
     out.push_back({"structure.modal_damping", z});
   if (w.root_bending_stiffness) out.push_back({"structure.root_bending_stiffness", {*w.root_bending_stiffness}});
   if (w.root_torsion_stiffness) out.push_back({"structure.root_torsion_stiffness", {*w.root_torsion_stiffness}});
+  for (std::size_t i = 0; i < w.mounted_stores.size(); ++i) {
+    const structure::MountedStore& s = w.mounted_stores[i];
+    out.push_back({"structure.mounted_stores[" + std::to_string(i) + "]",
+                   {s.y, s.x, s.mass, s.mount_frequency_hz, s.mount_damping_ratio}});
+  }
   if (m.actuator) {
     if (m.actuator->natural_frequency_hz) {
       out.push_back({"actuator.natural_frequency_hz", {*m.actuator->natural_frequency_hz}});

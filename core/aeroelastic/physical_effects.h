@@ -14,6 +14,7 @@ namespace aeromu::aeroelastic {
 /// (key, values) of every effect that differs from the paper's model, in file
 /// order: "structure.modal_damping" (only when it varies per mode),
 /// "structure.root_bending_stiffness", "structure.root_torsion_stiffness",
+/// "structure.mounted_stores[i]" (y, x, mass, mount_frequency_hz, mount_damping_ratio),
 /// "actuator.natural_frequency_hz", "actuator.damping_ratio", "actuator.delay_s",
 /// "flap.effectiveness", "flap.effectiveness_lag", "sensors.<name>.delay_s",
 /// "aero.end_plate_height", "aero.blockage". Empty = the paper's model.

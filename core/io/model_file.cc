@@ -13,6 +13,7 @@ namespace aeromu::io {
 namespace {
 
 using structure::Flap;
+using structure::MountedStore;
 using structure::PointMass;
 using structure::Sensor;
 using structure::Station;
@@ -41,6 +42,16 @@ Status ReadPointMass(const toml::table& t, const std::string& path, PointMass* p
   AEROMU_RETURN_IF_ERROR(r.Number("x", &p->x, true));
   AEROMU_RETURN_IF_ERROR(r.Number("mass", &p->mass, true));
   AEROMU_RETURN_IF_ERROR(r.Number("inertia", &p->inertia, false));
+  return r.NoUnknownKeys();
+}
+
+Status ReadMountedStore(const toml::table& t, const std::string& path, MountedStore* m) {
+  TableReader r(t, path);
+  AEROMU_RETURN_IF_ERROR(r.Number("y", &m->y, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("x", &m->x, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("mass", &m->mass, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("mount_frequency_hz", &m->mount_frequency_hz, true));
+  AEROMU_RETURN_IF_ERROR(r.Number("mount_damping_ratio", &m->mount_damping_ratio, false));
   return r.NoUnknownKeys();
 }
 
@@ -119,6 +130,7 @@ StatusOr<aeroelastic::WingModel> ParseModel(const std::string& toml_text, const 
     AEROMU_RETURN_IF_ERROR(r.OptionalNumber("root_torsion_stiffness", &w.root_torsion_stiffness));
     r.Known("stations");
     r.Known("point_masses");
+    r.Known("mounted_stores");
     AEROMU_RETURN_IF_ERROR(r.NoUnknownKeys());
   }
   AEROMU_RETURN_IF_ERROR(ReadArray(*st, "structure", "stations", &w.stations, ReadStation));
@@ -126,6 +138,7 @@ StatusOr<aeroelastic::WingModel> ParseModel(const std::string& toml_text, const 
     return InvalidArgument("structure.stations: " + std::to_string(w.stations.size()) +
                            " given, at least 2 [[structure.stations]] are required");
   AEROMU_RETURN_IF_ERROR(ReadArray(*st, "structure", "point_masses", &w.point_masses, ReadPointMass));
+  AEROMU_RETURN_IF_ERROR(ReadArray(*st, "structure", "mounted_stores", &w.mounted_stores, ReadMountedStore));
 
   if (const toml::table* ft = SubTable(root, "flap", &error)) {
     Flap flap;
@@ -229,6 +242,9 @@ std::string ModelContentHash(const aeroelastic::WingModel& m) {
        << "," << Fmt(s.GJ);
   for (const auto& p : w.point_masses)
     os << "|pm" << Fmt(p.y) << "," << Fmt(p.x) << "," << Fmt(p.mass) << "," << Fmt(p.inertia);
+  for (const auto& p : w.mounted_stores)
+    os << "|ms" << Fmt(p.y) << "," << Fmt(p.x) << "," << Fmt(p.mass) << "," << Fmt(p.mount_frequency_hz) << ","
+       << Fmt(p.mount_damping_ratio);
   if (w.flap) {
     const auto& f = *w.flap;
     os << "|fl" << Fmt(f.y_start) << "," << Fmt(f.y_end) << "," << Fmt(f.hinge) << ","

@@ -82,6 +82,12 @@ std::string WriteModel(const aeroelastic::WingModel& m, const std::string& heade
        << "y = " << Num(p.y) << "\nx = " << Num(p.x) << "\nmass = " << Num(p.mass) << "\ninertia = " << Num(p.inertia)
        << "\n";
   }
+  for (const structure::MountedStore& p : w.mounted_stores) {
+    os << "\n[[structure.mounted_stores]]\n"
+       << "y = " << Num(p.y) << "\nx = " << Num(p.x) << "\nmass = " << Num(p.mass)
+       << "\nmount_frequency_hz = " << Num(p.mount_frequency_hz)
+       << "\nmount_damping_ratio = " << Num(p.mount_damping_ratio) << "\n";
+  }
   if (w.flap) {
     const structure::Flap& f = *w.flap;
     os << "\n[flap]\n"

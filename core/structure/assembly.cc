@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "core/structure/beam_element.h"
+#include "core/structure/mounted_store.h"
 #include "core/structure/shape_functions.h"
 
 namespace aeromu::structure {
@@ -36,6 +37,7 @@ DofMap DofMapFor(const WingStructure& wing, int elements) {
   d.elements = elements;
   d.root_slope = wing.root_bending_stiffness.has_value();
   d.root_twist = wing.root_torsion_stiffness.has_value();
+  d.stores = static_cast<int>(wing.mounted_stores.size());
   return d;
 }
 
@@ -74,6 +76,16 @@ BeamModel AssembleBeamModel(const WingStructure& wing) {
     const Station s = wing.SectionAt(pm.y);
     Scatter(model.dofs, p.element, PointMassMatrix(pm, s.elastic_axis * s.chord, InterpolationAt(p.xi, p.length)),
             m_triplets);
+  }
+  // Mounted stores: the mass on its own DOF, the mount's strain energy k (d^T q)^2 / 2.
+  for (int i = 0; i < model.dofs.stores; ++i) {
+    const MountedStore& st = wing.mounted_stores[static_cast<std::size_t>(i)];
+    const int zs = model.dofs.StoreIndex(i);
+    m_triplets.emplace_back(zs, zs, st.mass);
+    const double k = MountStiffness(st);
+    const auto d = MountRelativeDeflection(wing, model.node_y, model.dofs, i);
+    for (const auto& [a, da] : d)
+      for (const auto& [b, db] : d) k_triplets.emplace_back(a, b, k * da * db);
   }
   model.K.resize(ndof, ndof);
   model.M.resize(ndof, ndof);

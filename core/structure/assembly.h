@@ -16,7 +16,7 @@ struct BeamModel {
   /// Node positions, root (i = 0) to tip; uniform elements.
   Eigen::VectorXd node_y;
   /// Free DOF order: node i = 1..n, [w_i, w'_i, theta_i] at 3(i-1)+{0,1,2}, then
-  /// the spring-held root slope / twist (DofMap).
+  /// the spring-held root slope / twist, then the mounted stores (DofMap).
   DofMap dofs;
   Eigen::SparseMatrix<double> K;
   Eigen::SparseMatrix<double> M;
@@ -31,7 +31,8 @@ Eigen::VectorXd UniformMesh(double semispan, int elements);
 
 /// Assembles K and M of a wing that passed Validate(): distributed beam
 /// properties plus the point masses, each placed at its exact (y, x) through the
-/// element shape functions (not lumped to a node).
+/// element shape functions (not lumped to a node), and the mounted stores: each
+/// store's mass on its own DOF, its mount spring between it and the wing (mounted_store.h).
 BeamModel AssembleBeamModel(const WingStructure& wing);
 
 }  // namespace aeromu::structure

@@ -8,6 +8,7 @@
 #include "core/common/format.h"
 #include "core/structure/assembly.h"
 #include "core/structure/flap_coupling.h"
+#include "core/structure/mounted_store.h"
 #include "core/structure/sensor_matrix.h"
 #include "core/structure/sparse_eigensolver.h"
 
@@ -48,12 +49,12 @@ Status ModalOptions::Validate() const {
 StatusOr<ModalModel> ComputeModalModel(const WingStructure& wing, const ModalOptions& options) {
   AEROMU_RETURN_IF_ERROR(wing.Validate());
   AEROMU_RETURN_IF_ERROR(options.Validate());
-  const int num_modes = options.num_modes > 0 ? options.num_modes : wing.modes;
+  const int num_modes = options.num_modes > 0 ? options.num_modes : wing.KeptModes();
   const BeamModel beam = AssembleBeamModel(wing);
   const int n = beam.num_dofs();
   if (num_modes > n) {
     return InvalidArgument("modal.num_modes = " + std::to_string(num_modes) + ": the model has only " +
-                           std::to_string(n) + " free DOFs (3 * structure.elements, plus spring-held root rotations)");
+                           std::to_string(n) + " free DOFs (3 * structure.elements, plus spring-held root rotations and mounted stores)");
   }
 
   EigenSolveOptions eig;
@@ -76,8 +77,10 @@ StatusOr<ModalModel> ComputeModalModel(const WingStructure& wing, const ModalOpt
   for (int j = 0; j < num_modes; ++j) model.zeta(j) = wing.ModalDamping(j);
   model.root_slope_free = beam.dofs.root_slope;
   model.root_twist_free = beam.dofs.root_twist;
+  model.store_dofs = beam.dofs.stores;
   model.Phi = std::move(pairs.vectors);
   FixSigns(wing, model.Phi);
+  if (model.store_dofs > 0) model.zeta += MountDamping(wing, model.node_y, beam.dofs, model.Phi, model.omega);
   // Eq. (1): the flap's inertial load on the modes, f = -Phi^T M_{s,delta}.
   model.f = -(model.Phi.transpose() * FlapInertiaColumn(wing, model.node_y));
   model.C = SensorMatrix(wing, model);

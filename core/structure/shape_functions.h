@@ -47,14 +47,18 @@ inline int FreeDofIndex(int element, int k) {
 /// root node's slope w'_0 and twist theta_0, when held by rotational springs
 /// instead of clamped, follow at 3n (w'_0) and after it (theta_0). The root
 /// deflection w_0 is always fixed. All false = the clamped wing of FreeDofIndex.
+/// The mounted stores' own deflections z_s follow last, one each.
 struct DofMap {
   int elements = 0;
   bool root_slope = false;  ///< w'(0) free (root bending spring)
   bool root_twist = false;  ///< theta(0) free (root torsion spring)
+  int stores = 0;           ///< Mounted stores, one DOF each (WingStructure::mounted_stores).
 
-  int size() const { return 3 * elements + (root_slope ? 1 : 0) + (root_twist ? 1 : 0); }
+  int size() const { return 3 * elements + (root_slope ? 1 : 0) + (root_twist ? 1 : 0) + stores; }
   int RootSlopeIndex() const { return root_slope ? 3 * elements : -1; }
   int RootTwistIndex() const { return root_twist ? 3 * elements + (root_slope ? 1 : 0) : -1; }
+  /// Index of store s's deflection z_s.
+  int StoreIndex(int s) const { return 3 * elements + (root_slope ? 1 : 0) + (root_twist ? 1 : 0) + s; }
   /// Index of element-local DOF k (0..5) of element e, or -1 if it is fixed.
   int Index(int element, int k) const {
     const int node = element + k / 3;

@@ -96,15 +96,17 @@ Status WingStructure::Validate() const {
     return Bad("structure.elements", elements,
                "must be in [1, " + std::to_string(kMaxElements) +
                    "] (finer beam meshes lose accuracy to round-off, and 200 elements already converge)");
-  const int dofs = 3 * elements + (root_bending_stiffness ? 1 : 0) + (root_torsion_stiffness ? 1 : 0);
+  const int dofs = 3 * elements + (root_bending_stiffness ? 1 : 0) + (root_torsion_stiffness ? 1 : 0) +
+                   static_cast<int>(mounted_stores.size());
   if (modes < 1 || modes > std::min(dofs, kMaxModes)) {
     return Bad("structure.modes", modes,
                "must be in [1, " + std::to_string(std::min(dofs, kMaxModes)) + "] (free DOFs " +
                    std::to_string(dofs) + ", at most " + std::to_string(kMaxModes) + " modes)");
   }
-  if (modal_damping.size() > static_cast<std::size_t>(modes)) {
+  if (modal_damping.size() > static_cast<std::size_t>(KeptModes())) {
     return Bad("structure.modal_damping", static_cast<double>(modal_damping.size()),
-               "values given for " + std::to_string(modes) + " modes (structure.modes): at most one per mode");
+               "values given for " + std::to_string(KeptModes()) +
+                   " modes (structure.modes, plus one per mounted store): at most one per mode");
   }
   for (std::size_t j = 0; j < modal_damping.size(); ++j) {
     const std::string key = modal_damping.size() == 1 ? std::string("structure.modal_damping")
@@ -172,6 +174,21 @@ Status WingStructure::Validate() const {
     AEROMU_RETURN_IF_ERROR(RequireFinite(p + "x", pm.x));
     AEROMU_RETURN_IF_ERROR(RequireNonNegative(p + "mass", pm.mass));
     AEROMU_RETURN_IF_ERROR(RequireNonNegative(p + "inertia", pm.inertia));
+  }
+
+  for (int i = 0; i < static_cast<int>(mounted_stores.size()); ++i) {
+    const MountedStore& ms = mounted_stores[i];
+    const std::string p = "structure.mounted_stores[" + std::to_string(i) + "].";
+    AEROMU_RETURN_IF_ERROR(RequireInSpan(p + "y", ms.y, semispan));
+    AEROMU_RETURN_IF_ERROR(RequireFinite(p + "x", ms.x));
+    AEROMU_RETURN_IF_ERROR(RequireFinite(p + "mass", ms.mass));
+    if (!(ms.mass > 0.0)) return Bad(p + "mass", ms.mass, "must be > 0 kg");
+    AEROMU_RETURN_IF_ERROR(RequireFinite(p + "mount_frequency_hz", ms.mount_frequency_hz));
+    if (!(ms.mount_frequency_hz > 0.0 && ms.mount_frequency_hz <= 1e5))
+      return Bad(p + "mount_frequency_hz", ms.mount_frequency_hz, "must be in (0, 1e5] Hz");
+    AEROMU_RETURN_IF_ERROR(RequireFinite(p + "mount_damping_ratio", ms.mount_damping_ratio));
+    if (ms.mount_damping_ratio < 0.0 || ms.mount_damping_ratio > 1.0)
+      return Bad(p + "mount_damping_ratio", ms.mount_damping_ratio, "must be in [0, 1]");
   }
 
   if (flap) {

@@ -32,6 +32,19 @@ struct PointMass {
   double inertia = 0.0;  ///< Pitch inertia about its own centre [kg m^2].
 };
 
+/// A store on a compliant mount (pod, instrument box, ballast on a pylon): a rigid
+/// mass that moves out of plane on its own DOF z_s, held by a spring and a damper
+/// to the wing section at (y, x), m z_s'' + c (z_s' - z_a') + k (z_s - z_a) = 0 with
+/// z_a = w(y) - (x - x_ea) theta(y), k = m (2 pi f_m)^2, c = 2 zeta_m m (2 pi f_m).
+/// It adds one DOF and one mode; a mount as stiff as the wing is a point mass.
+struct MountedStore {
+  double y = 0.0;     ///< [m]
+  double x = 0.0;     ///< [m] aft of the local leading edge (the mount point).
+  double mass = 0.0;  ///< [kg]
+  double mount_frequency_hz = 0.0;   ///< f_m [Hz]: the store's frequency on its mount if the wing were rigid.
+  double mount_damping_ratio = 0.0;  ///< zeta_m of that store-on-mount oscillator.
+};
+
 /// Trailing-edge flap. Its mass is already inside Station::mass; these fields
 /// only locate it, so that the flap rotation gives the inertial term f of Eq. (1).
 struct Flap {
@@ -69,7 +82,7 @@ struct WingStructure {
   static constexpr int kMaxElements = 2000;  ///< Upper bound of `elements` (round-off, see Validate).
   static constexpr int kMaxModes = 200;      ///< Upper bound of `modes`.
   int elements = 20;            ///< Beam finite elements along the span.
-  int modes = 6;                ///< In-vacuum modes kept, M in Eq. (1).
+  int modes = 6;                ///< In-vacuum modes kept, M in Eq. (1), plus one per mounted store.
   /// Modal damping ratios zeta_j of Eq. (1), per mode in ascending frequency;
   /// a shorter list repeats its last value, an empty one is zero damping.
   std::vector<double> modal_damping = {0.0};
@@ -79,6 +92,7 @@ struct WingStructure {
   std::optional<double> root_torsion_stiffness;
   std::vector<Station> stations;
   std::vector<PointMass> point_masses;
+  std::vector<MountedStore> mounted_stores;
   std::optional<Flap> flap;
   std::vector<Sensor> sensors;
 
@@ -87,6 +101,10 @@ struct WingStructure {
 
   /// zeta of mode j (0-based): modal_damping[j], or its last value beyond its end.
   double ModalDamping(int j) const;
+
+  /// The modes ComputeModalModel keeps: `modes` plus one per mounted store, so that
+  /// a store's own mode does not push a wing mode out of the set.
+  int KeptModes() const { return modes + static_cast<int>(mounted_stores.size()); }
 
   /// Checks ranges and ordering; the message names the key (e.g.
   /// "structure.stations[2].EI = -1: must be > 0").

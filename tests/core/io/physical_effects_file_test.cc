@@ -72,6 +72,8 @@ std::string WithEveryEffect() {
                      "panels_chordwise = 10\npanels_spanwise = 30\nchordwise_spacing = \"cosine\"\n"
                      "spanwise_spacing = \"cosine\"\n");
   t.replace(t.find("modal_damping = 0.01"), 20, "modal_damping = [0.004, 0.006, 0.004]");
+  t.insert(t.find("[flap]\n"), "[[structure.mounted_stores]]\ny = 0.95\nx = 0.1\nmass = 0.08\n"
+                                  "mount_frequency_hz = 6.5\nmount_damping_ratio = 0.03\n");
   t += "[actuator]\nnatural_frequency_hz = 15.0\ndamping_ratio = 0.7\ndelay_s = 0.002\n";
   return t;
 }
@@ -102,8 +104,13 @@ void ExpectSameModel(const aeroelastic::WingModel& a, const aeroelastic::WingMod
     EXPECT_EQ(a.structure.stations[i].elastic_axis, b.structure.stations[i].elastic_axis);
     EXPECT_EQ(a.structure.stations[i].inertia, b.structure.stations[i].inertia);
   }
+  ASSERT_EQ(a.structure.mounted_stores.size(), b.structure.mounted_stores.size());
+  for (std::size_t i = 0; i < a.structure.mounted_stores.size(); ++i) {
+    EXPECT_EQ(a.structure.mounted_stores[i].mass, b.structure.mounted_stores[i].mass);
+    EXPECT_EQ(a.structure.mounted_stores[i].mount_frequency_hz, b.structure.mounted_stores[i].mount_frequency_hz);
+    EXPECT_EQ(a.structure.mounted_stores[i].mount_damping_ratio, b.structure.mounted_stores[i].mount_damping_ratio);
+  }
   ASSERT_EQ(a.structure.sensors.size(), b.structure.sensors.size());
-  for (std::size_t i = 0; i < a.structure.sensors.size(); ++i)
   for (std::size_t i = 0; i < a.structure.sensors.size(); ++i) {
     EXPECT_EQ(a.structure.sensors[i].delay_s, b.structure.sensors[i].delay_s);
     EXPECT_EQ(a.structure.sensors[i].delay_spread_s, b.structure.sensors[i].delay_spread_s);
@@ -130,6 +137,13 @@ TEST(PhysicalEffectsFile, ReadsEveryEffectKey) {
   EXPECT_EQ(w.ModalDamping(3), 0.004);  // missing tail = last value
   EXPECT_EQ(w.root_bending_stiffness, 4000.0);
   EXPECT_EQ(w.root_torsion_stiffness, 2800.0);
+  ASSERT_EQ(w.mounted_stores.size(), 1u);
+  EXPECT_EQ(w.mounted_stores[0].y, 0.95);
+  EXPECT_EQ(w.mounted_stores[0].x, 0.1);
+  EXPECT_EQ(w.mounted_stores[0].mass, 0.08);
+  EXPECT_EQ(w.mounted_stores[0].mount_frequency_hz, 6.5);
+  EXPECT_EQ(w.mounted_stores[0].mount_damping_ratio, 0.03);
+  EXPECT_EQ(w.KeptModes(), 5);
   EXPECT_EQ(w.flap->effectiveness, 0.7);
   EXPECT_EQ(w.flap->effectiveness_lag, 1.5);
   EXPECT_EQ(w.sensors[0].delay_s, 0.0);
@@ -145,7 +159,8 @@ TEST(PhysicalEffectsFile, ReadsEveryEffectKey) {
   std::vector<std::string> keys;
   for (const auto& e : effects) keys.push_back(e.first);
   EXPECT_EQ(keys, (std::vector<std::string>{"structure.modal_damping", "structure.root_bending_stiffness",
-                                            "structure.root_torsion_stiffness", "actuator.natural_frequency_hz",
+                                            "structure.root_torsion_stiffness", "structure.mounted_stores[0]",
+                                            "actuator.natural_frequency_hz",
                                             "actuator.damping_ratio", "actuator.delay_s", "flap.effectiveness",
                                             "flap.effectiveness_lag", "sensors.y2.delay_s", "sensors.y2.delay_spread_s",
                                             "aero.end_plate_height",
@@ -159,7 +174,18 @@ TEST(PhysicalEffectsFile, BadValuesAreNamedByKey) {
   ExpectErrorNaming(Replace(t, "[0.004, 0.006, 0.004]", "[0.004, 1.5]"), "structure.modal_damping[1]");
   ExpectErrorNaming(Replace(t, "[0.004, 0.006, 0.004]", "[]"), "structure.modal_damping");
   ExpectErrorNaming(Replace(t, "[0.004, 0.006, 0.004]", "[0.004, \"x\"]"), "structure.modal_damping[1]");
-  ExpectErrorNaming(Replace(t, "[0.004, 0.006, 0.004]", "[0.1, 0.1, 0.1, 0.1, 0.1]"), "structure.modal_damping");
+  // 4 modes and the store's own: at most 5 values.
+  ExpectErrorNaming(Replace(t, "[0.004, 0.006, 0.004]", "[0.1, 0.1, 0.1, 0.1, 0.1, 0.1]"), "structure.modal_damping");
+  EXPECT_TRUE(ParseModel(Replace(t, "[0.004, 0.006, 0.004]", "[0.1, 0.1, 0.1, 0.1, 0.1]")).ok());
+  ExpectErrorNaming(Replace(t, "mass = 0.08", "mass = 0"), "structure.mounted_stores[0].mass");
+  ExpectErrorNaming(Replace(t, "y = 0.95", "y = 1.2"), "structure.mounted_stores[0].y");
+  ExpectErrorNaming(Replace(t, "mount_frequency_hz = 6.5", "mount_frequency_hz = -6.5"),
+                    "structure.mounted_stores[0].mount_frequency_hz");
+  ExpectErrorNaming(Replace(t, "mount_frequency_hz = 6.5\n", ""), "mount_frequency_hz");
+  ExpectErrorNaming(Replace(t, "mount_damping_ratio = 0.03", "mount_damping_ratio = 1.5"),
+                    "structure.mounted_stores[0].mount_damping_ratio");
+  ExpectErrorNaming(Replace(t, "mount_damping_ratio = 0.03", "mount_damping = 0.03"),
+                    "structure.mounted_stores[0].mount_damping");
   ExpectErrorNaming(Replace(t, "root_bending_stiffness = 4000.0", "root_bending_stiffness = -1.0"),
                     "structure.root_bending_stiffness");
   ExpectErrorNaming(Replace(t, "root_torsion_stiffness = 2800.0", "root_torsion_stiffness = 0"),
@@ -240,6 +266,12 @@ TEST(ModelContentHash, DefaultEffectsKeepTheHash) {
   EXPECT_EQ(ModelContentHash(*a), ModelContentHash(*b));
   const auto c = ParseModel(Replace(kBase, "terms = 5\n", "terms = 5\nblockage = 0.01\n"));
   EXPECT_NE(ModelContentHash(*a), ModelContentHash(*c));
+  const std::string store = "[[structure.mounted_stores]]\ny = 0.9\nx = 0.1\nmass = 0.05\nmount_frequency_hz = 7.0\n";
+  const auto d = ParseModel(Replace(kBase, "[flap]\n", store + "[flap]\n"));
+  const auto e = ParseModel(Replace(kBase, "[flap]\n", store + "mount_damping_ratio = 0.02\n[flap]\n"));
+  ASSERT_TRUE(d.ok() && e.ok()) << d.status();
+  EXPECT_NE(ModelContentHash(*a), ModelContentHash(*d));
+  EXPECT_NE(ModelContentHash(*d), ModelContentHash(*e));
 }
 
 }  // namespace

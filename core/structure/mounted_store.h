@@ -1,0 +1,35 @@
+// Mounted stores (WingStructure::mounted_stores): a mass on a spring-damper mount,
+// one DOF z_s each. The mount's strain energy k (z_s - z_a)^2 / 2 and its damper's
+// dissipation c (z_s' - z_a')^2 / 2 both act on the relative deflection
+// z_s - z_a = d^T q of the free DOFs q, which is all the assembly and the modal
+// damping need of a store. docs/physical-effects.md, "Mounted store".
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "core/structure/shape_functions.h"
+#include "core/structure/wing_structure.h"
+
+namespace aeromu::structure {
+
+/// k = m (2 pi f_m)^2 [N/m].
+double MountStiffness(const MountedStore& store);
+/// c = 2 zeta_m m (2 pi f_m) [N s/m].
+double MountDampingCoefficient(const MountedStore& store);
+
+/// The sparse vector d of store `s` on the mesh `node_y` with DOF numbering `dofs`:
+/// (free DOF index, coefficient) pairs with z_s - z_a = sum d_i q_i.
+std::vector<std::pair<int, double>> MountRelativeDeflection(const WingStructure& wing, const Eigen::VectorXd& node_y,
+                                                            const DofMap& dofs, int s);
+
+/// The mount dampers' share of each mode's damping ratio, c (d^T phi_j)^2 / (2 omega_j)
+/// for mass-normalised phi_j: the diagonal of Phi^T C Phi over 2 omega (the classical
+/// modal-damping approximation; the off-diagonal terms are dropped, which is exact to
+/// first order in the damping for modes apart in frequency).
+Eigen::VectorXd MountDamping(const WingStructure& wing, const Eigen::VectorXd& node_y, const DofMap& dofs,
+                             const Eigen::MatrixXd& Phi, const Eigen::VectorXd& omega);
+
+}  // namespace aeromu::structure
