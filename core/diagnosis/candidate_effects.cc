@@ -15,6 +15,7 @@ const char* EffectName(Effect e) {
     case Effect::kAddedMass: return "added_mass";
     case Effect::kRootFlexibility: return "root_flexibility";
     case Effect::kWallBlockage: return "wall_blockage";
+    case Effect::kMountedStore: return "mounted_store";
   }
   return "?";
 }
@@ -23,7 +24,8 @@ const std::vector<Effect>& AllEffects() {
   static const std::vector<Effect> kAll = {Effect::kEndPlates,         Effect::kFlapEffectiveness,
                                            Effect::kActuator,          Effect::kSensorDelay,
                                            Effect::kStructuralDamping, Effect::kAddedMass,
-                                           Effect::kRootFlexibility,   Effect::kWallBlockage};
+                                           Effect::kRootFlexibility,   Effect::kWallBlockage,
+                                           Effect::kMountedStore};
   return kAll;
 }
 
@@ -129,6 +131,22 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
       s.params = {{"blockage", 0.0, 0.5, 0.05, false, 0.0}};
       s.signature = "the response of a higher airspeed: q up, k down, uniform on all outputs";
       break;
+    case Effect::kMountedStore: {
+      // A store on a compliant mount (structure.mounted_stores): the mass range of an added
+      // mass, the mount from a soft suspension (0.3 Hz) to one stiffer than the wing's
+      // modes (100 Hz, where it is the added mass), lightly to well damped. The mount
+      // frequency comes first: the starting scan runs over it, where the cost has one
+      // basin per wing mode the store's mode sits beside.
+      const double lo = std::min(0.002, 4.5e-4 * M), hi = std::max(0.4, 0.085 * M);
+      s.params = {{"mount_frequency_hz", 0.3, 100.0, 5.0, true, 100.0, 40.0},
+                  {"mass_kg", lo, hi, std::min(std::max(0.03, 6.5e-3 * M), hi), true, lo},
+                  {"mount_damping_ratio", 0.005, 0.3, 0.03, true, 0.03},
+                  {"y_m", 0.3 * L, L, 0.95 * L, false, 0.95 * L},
+                  {"x_m", 0.0, c, 0.5 * c, false, 0.5 * c}};
+      s.rebuilds = true;
+      s.signature = "an extra resonance at the same frequency at every speed, the wing's modes pushed apart around it";
+      break;
+    }
   }
   return s;
 }
@@ -143,6 +161,7 @@ double RelativeFitCost(Effect e) {
     case Effect::kWallBlockage: return 0.34;
     case Effect::kActuator: return 0.29;
     case Effect::kSensorDelay: return 0.22;
+    case Effect::kMountedStore: return 2.0;
   }
   return 1.0;
 }
@@ -194,6 +213,7 @@ Status ApplyEffect(Effect e, const std::vector<double>& v, aeroelastic::WingMode
       m->structure.root_torsion_stiffness = v[1];
       break;
     case Effect::kWallBlockage: m->aero.blockage = v[0]; break;
+    case Effect::kMountedStore: m->structure.mounted_stores.push_back({v[3], v[4], v[1], v[0], v[2]}); break;
   }
   return Status::Ok();
 }

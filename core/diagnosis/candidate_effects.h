@@ -21,10 +21,11 @@ enum class Effect {
   kAddedMass,
   kRootFlexibility,
   kWallBlockage,
+  kMountedStore,
 };
 
 /// Contract names: "end_plates", "flap_effectiveness", "actuator", "sensor_delay",
-/// "structural_damping", "added_mass", "root_flexibility", "wall_blockage".
+/// "structural_damping", "added_mass", "root_flexibility", "wall_blockage", "mounted_store".
 const char* EffectName(Effect e);
 StatusOr<Effect> ParseEffect(const std::string& name);
 const std::vector<Effect>& AllEffects();

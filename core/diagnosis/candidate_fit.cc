@@ -93,6 +93,17 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
             x[k + 1] = at(k + 1, j, n);
             cost_at(x);
           }
+      } else if (s.effect == Effect::kMountedStore) {
+        // Mount frequency x mass: the store's mode beside each of the wing's modes in
+        // turn, a light and a heavy store.
+        const int n = std::max(2, o.store_scan_points);
+        for (int i = 0; i < n; ++i)
+          for (int j = 0; j < 2; ++j) {
+            std::vector<double> x = from;
+            x[k] = at(k, i, n);
+            x[k + 1] = at(k + 1, 1 + 2 * j, 4);
+            cost_at(x);
+          }
       } else {
         const int scan = s.rebuilds ? (s.effect == Effect::kRootFlexibility ? 7 : 3) : 9;
         for (int i = 0; i < scan; ++i) {
@@ -118,7 +129,8 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
   bool rebuilds = false, moves_modes = false;
   for (const EffectSpec& s : L.specs) {
     rebuilds = rebuilds || s.rebuilds;
-    moves_modes = moves_modes || s.effect == Effect::kRootFlexibility || s.effect == Effect::kAddedMass;
+    moves_modes = moves_modes || s.effect == Effect::kRootFlexibility || s.effect == Effect::kAddedMass ||
+                  s.effect == Effect::kMountedStore;
   }
   so.max_num_iterations = rebuilds ? o.max_iterations_rebuild : o.max_iterations;
   so.function_tolerance = 1e-7;

@@ -43,6 +43,9 @@ struct FitOptions {
   /// Points per spring of the root-flexibility start's grid (log-spaced over the
   /// spec's scan range, both springs: root_scan_points^2 rebuilds).
   int root_scan_points = 10;
+  /// Points of the mounted store's start scan over its mount frequency (log-spaced up
+  /// to the spec's scan_hi), each with a light and a heavy store.
+  int store_scan_points = 12;
   /// Starting values per effect (physical, SpecFor order); empty = the spec's starts
   /// and a coarse scan of the first parameter.
   std::vector<std::vector<double>> start;

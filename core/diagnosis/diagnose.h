@@ -67,6 +67,7 @@ struct DiagnosisOptions {
       0.059,  // added_mass
       0.012,  // root_flexibility
       0.012,  // wall_blockage
+      0.0,    // mounted_store
   };
   double param_penalty = 0.01;        ///< c_p.
   /// chi^2_eff / n below this counts as this in s: fits closer than the noise differ by

@@ -35,7 +35,9 @@ class HypothesisProblem {
       layout_.specs.push_back(SpecFor(e, fm.nominal()));
       layout_.n_effect += static_cast<int>(layout_.specs.back().params.size());
     }
-    layout_.n_modes = fm.nominal_system().system.num_modes();
+    // A mounted store brings its own mode (structure::WingStructure::KeptModes).
+    layout_.n_modes = fm.nominal_system().system.num_modes() +
+                      static_cast<int>(std::count(h.effects.begin(), h.effects.end(), Effect::kMountedStore));
     if (o.aero_correction != AeroCorrectionForm::kNone) {
       const int terms = o.aero_correction == AeroCorrectionForm::kPerTerm ? fm.circulation_terms() : 0;
       on_terms_ = terms > 0;

@@ -40,6 +40,7 @@ StatusOr<DlmWing> DlmWing::Create(const structure::WingStructure& wing,
     unit.node_y = modal.node_y;
     unit.root_slope_free = modal.root_slope_free;
     unit.root_twist_free = modal.root_twist_free;
+    unit.store_dofs = modal.store_dofs;  // no aerodynamic load: their columns are zero
     unit.Phi = Eigen::MatrixXd::Identity(modal.Phi.rows(), modal.Phi.rows());
     unit.omega = Eigen::VectorXd::Zero(modal.Phi.rows());  // num_modes()
     AEROMU_ASSIGN_OR_RETURN(out.bm_dof_, ComputeBoxModes(wing, unit, out.wl_));
@@ -51,6 +52,7 @@ StatusOr<DlmWing> DlmWing::Create(const structure::WingStructure& wing,
     out.dof_key_.insert(out.dof_key_.end(), modal.node_y.data(), modal.node_y.data() + modal.node_y.size());
     out.dof_key_.push_back(modal.root_slope_free ? 1.0 : 0.0);
     out.dof_key_.push_back(modal.root_twist_free ? 1.0 : 0.0);
+    out.dof_key_.push_back(static_cast<double>(modal.store_dofs));
   }
   return out;
 }

@@ -1,8 +1,10 @@
 // The candidates' physical ranges (candidate_effects.h) follow the wing they are
 // fitted to where the physics scales with it: the added mass with the beam's own
-// mass, the root springs with EI/L and GJ/L, the plate with the chord.
+// mass, the root springs with EI/L and GJ/L, the plate with the chord; the mounted store
+// writes its model-file entry and vanishes at its null.
 #include <gtest/gtest.h>
 
+#include "core/aeroelastic/wing_system.h"
 #include "core/diagnosis/candidate_effects.h"
 #include "tests/common/kth_model.h"
 
@@ -49,6 +51,39 @@ TEST(CandidateEffects, RootSpringsScaleWithTheRootSectionsStiffness) {
   const ParamSpec kb4 = Param(SpecFor(Effect::kRootFlexibility, m), "root_bending_stiffness");
   EXPECT_NEAR(kb4.lo, 4.0 * kb.lo, 1e-9);
   EXPECT_NEAR(kb4.hi, 4.0 * kb.hi, 1e-6);
+}
+
+// The mounted store writes one [[structure.mounted_stores]] entry (SpecFor order:
+// mount frequency, mass, mount damping, y, x); at its null (the lightest mass on the
+// stiffest mount) the in-vacuum frequencies are the nominal's to the store's 2 g on a
+// 4.5 kg beam (< 1e-3), and its mass range is the added mass's.
+TEST(CandidateEffects, MountedStoreWritesTheStoreAndVanishesAtItsNull) {
+  const aeroelastic::WingModel m = testing::KthModel();
+  const EffectSpec s = SpecFor(Effect::kMountedStore, m);
+  ASSERT_EQ(s.params.size(), 5u);
+  EXPECT_EQ(s.params[0].name, "mount_frequency_hz");
+  EXPECT_TRUE(s.rebuilds);
+  const ParamSpec mass = Param(s, "mass_kg"), added = Param(SpecFor(Effect::kAddedMass, m), "mass_kg");
+  EXPECT_EQ(mass.lo, added.lo);
+  EXPECT_EQ(mass.hi, added.hi);
+  aeroelastic::WingModel with = m;
+  ASSERT_TRUE(ApplyEffect(Effect::kMountedStore, {6.0, 0.1, 0.03, 1.5, 0.12}, &with).ok());
+  ASSERT_EQ(with.structure.mounted_stores.size(), 1u);
+  const structure::MountedStore& st = with.structure.mounted_stores[0];
+  EXPECT_EQ(st.mount_frequency_hz, 6.0);
+  EXPECT_EQ(st.mass, 0.1);
+  EXPECT_EQ(st.mount_damping_ratio, 0.03);
+  EXPECT_EQ(st.y, 1.5);
+  EXPECT_EQ(st.x, 0.12);
+  std::vector<double> null;
+  for (const ParamSpec& p : s.params) null.push_back(p.null_value);
+  aeroelastic::WingModel at_null = m;
+  ASSERT_TRUE(ApplyEffect(Effect::kMountedStore, null, &at_null).ok());
+  auto a = aeroelastic::BuildModalModel(m), b = aeroelastic::BuildModalModel(at_null);
+  ASSERT_TRUE(a.ok() && b.ok()) << b.status();
+  ASSERT_EQ(b->num_modes(), a->num_modes() + 1);
+  for (int j = 0; j < a->num_modes(); ++j) EXPECT_NEAR(b->omega(j) / a->omega(j), 1.0, 1e-3) << j;
+  EXPECT_FALSE(ApplyEffect(Effect::kMountedStore, {6.0, 0.1}, &with).ok());
 }
 
 }  // namespace

@@ -165,6 +165,39 @@ TEST(Diagnose, RecoversASensorDelayWithinItsInterval) {
   EXPECT_EQ(singles[1], "actuator");
 }
 
+// A store on a compliant mount between the wing's first two modes: named, its five
+// parameters recovered (within their intervals, the mount frequency to 2 %), and the
+// written model's flutter speed is the truth's (the store lowers or raises it by far
+// more than the fit's error), as the other commands compute it from the file.
+TEST(Diagnose, RecoversAMountedStoreAndItsFlutterSpeed) {
+  aeroelastic::WingModel truth = Kth();
+  const structure::MountedStore store{1.5, 0.12, 0.08, 3.0, 0.04};
+  truth.structure.mounted_stores.push_back(store);
+  DiagnosisOptions o = Options();
+  auto r = Diagnose(Kth(), Synthetic(truth, 0.95, 29, 13), o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_FALSE(r->effects.empty());
+  EXPECT_EQ(r->effects[0], "mounted_store");
+  const CandidateResult* c = FindCandidate(*r, "mounted_store");
+  ASSERT_NE(c, nullptr);
+  ASSERT_EQ(c->param_names, (std::vector<std::string>{"mount_frequency_hz", "mass_kg", "mount_damping_ratio", "y_m", "x_m"}));
+  ExpectWithinIntervals(*c, {store.mount_frequency_hz, store.mass, store.mount_damping_ratio, store.y, store.x});
+  EXPECT_NEAR(c->values[0] / store.mount_frequency_hz, 1.0, 0.02);
+  EXPECT_LT(r->held_out_chi2.after, 1.5);
+  ASSERT_EQ(r->updated_model.structure.mounted_stores.size(), 1u);
+  // The truth's flutter speed from its own model file, against before and after.
+  auto ws = aeroelastic::BuildWingSystem(truth, "", nullptr, {.theory = aero::Theory::kLiftingLine, .min_speed_m_s = 10.0});
+  ASSERT_TRUE(ws.ok()) << ws.status();
+  auto pkr = aeroelastic::SolvePk(ws->system, o.flutter_speeds_m_s);
+  ASSERT_TRUE(pkr.ok()) << pkr.status();
+  const aeroelastic::FlutterCrossing* onset = aeroelastic::FirstFlutterOnset(*pkr);
+  ASSERT_NE(onset, nullptr);
+  const double v_truth = onset->speed_m_s;
+  ASSERT_TRUE(r->flutter_before.found && r->flutter_after.found);
+  EXPECT_GT(std::abs(r->flutter_before.speed_m_s / v_truth - 1.0), 0.02);
+  EXPECT_NEAR(r->flutter_after.speed_m_s / v_truth, 1.0, 0.01);
+}
+
 // A latency spread over D within the record (clock drift, exposure) is a pure
 // delay times sinc(omega D / 2): both are recovered within their intervals, and
 // the written model carries both.
@@ -441,7 +474,15 @@ TEST(Diagnose, UnexplainedDataWriteTheBestFixWhenTheHeldOutSpeedAndTheFlutterPoi
   ASSERT_TRUE(r.ok()) << r.status();
   ASSERT_EQ(r->effects, std::vector<std::string>{"unexplained"});
   ASSERT_FALSE(r->written_effects.empty());
-  EXPECT_NE(std::find(r->written_effects.begin(), r->written_effects.end(), "added_mass"), r->written_effects.end());
+  // The tip mass, as an added mass or as its look-alike, a store on a mount stiffer than
+  // the band's modes (15 Hz): either adds the mass to the written model.
+  const bool mass = std::find(r->written_effects.begin(), r->written_effects.end(), "added_mass") !=
+                    r->written_effects.end();
+  const bool store = std::find(r->written_effects.begin(), r->written_effects.end(), "mounted_store") !=
+                     r->written_effects.end();
+  EXPECT_TRUE(mass || store);
+  for (const structure::MountedStore& st : r->updated_model.structure.mounted_stores)
+    EXPECT_GT(st.mount_frequency_hz, 15.0);
   // The rule on the reported figures: the best hypothesis's held-out chi^2 and flutter
   // evidence against none's.
   const HypothesisSummary& best = r->hypotheses[0];
@@ -450,7 +491,7 @@ TEST(Diagnose, UnexplainedDataWriteTheBestFixWhenTheHeldOutSpeedAndTheFlutterPoi
   ASSERT_NE(it, r->hypotheses.end());
   EXPECT_GE(it->held_out_chi2 - best.held_out_chi2, o.partial_fix_share * (it->held_out_chi2 - 1.0));
   EXPECT_LE(best.flutter_evidence, it->flutter_evidence);
-  EXPECT_GT(r->updated_model.structure.point_masses.size(), masses);
+  EXPECT_GT(r->updated_model.structure.point_masses.size() + r->updated_model.structure.mounted_stores.size(), masses);
   EXPECT_LT(r->held_out_chi2.after, r->held_out_chi2.before);
   // `aeromu flutter` of the written model reproduces "after", and it is the closer one.
   ASSERT_TRUE(r->flutter_before.found && r->flutter_after.found);

@@ -46,7 +46,8 @@ TEST(DrawCase, TiersSplitTheLogRange) {
       {"added_mass", {"mass_kg", 0.008, 0.15}},
       {"root_flexibility", {"equivalent_bending_spring_N_m_rad", 10000.0, 80.0}},
       {"wall_blockage", {"blockage", 0.015, 0.25}},
-      {"tip_store", {"mass_kg", 0.02, 0.15}},
+      {"mounted_store", {"mass_kg", 0.02, 0.15}},
+      {"sensor_calibration", {"largest_gain_error", 0.04, 0.3}},
       {"end_plates", {"height_m", 0.09 * 0.35, 1.0 * 0.35}},
       {"flap_effectiveness", {"loss", 0.06, 0.5}}};
   for (const auto& [effect, p] : param) {
@@ -66,12 +67,22 @@ TEST(DrawCase, TiersSplitTheLogRange) {
     const double F = Drawn("structural_damping", "high", seed).parameters["structural_damping"]["common_factor"];
     EXPECT_GT(std::abs(std::log(F)), std::log(1.25) * 0.99) << F;
   }
+  // The calibration's largest gain error is one sensor's, and no two sensors share one
+  // factor: it is not a common output factor (which a flap loss would be).
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const CaseSpec c = Drawn("sensor_calibration", "low", seed);
+    const Eigen::MatrixXd& K = c.sensor_calibration;
+    ASSERT_EQ(K.rows(), 4);
+    const double g = c.parameters["sensor_calibration"]["largest_gain_error"];
+    EXPECT_NEAR((K.diagonal().array() - 1.0).abs().maxCoeff(), g, 1e-12);
+    EXPECT_GT(K.diagonal().maxCoeff() - K.diagonal().minCoeff(), 1e-3 * g);
+  }
 }
 
 TEST(MakeSuite, FullSuiteComposition) {
   auto s = MakeSuite("full", 3);
   ASSERT_TRUE(s.ok());
-  EXPECT_EQ(s->size(), 70u);
+  EXPECT_EQ(s->size(), 76u);
   std::map<std::string, int> singles;
   int pairs = 0;
   std::set<std::string> ids;
@@ -80,10 +91,10 @@ TEST(MakeSuite, FullSuiteComposition) {
     if (c.effects.size() == 2) ++pairs;
     else singles[c.effects.empty() ? "none" : c.effects[0]] += 1;
   }
-  EXPECT_EQ(ids.size(), 70u);
+  EXPECT_EQ(ids.size(), 76u);
   EXPECT_EQ(pairs, 10);
   EXPECT_EQ(singles["none"], 6);
-  EXPECT_EQ(singles["tip_store"], 6);
+  EXPECT_EQ(singles["sensor_calibration"], 6);
   for (const std::string& e : LibraryEffects()) EXPECT_EQ(singles[e], 6) << e;
   auto again = MakeSuite("full", 3);
   for (size_t i = 0; i < s->size(); ++i) EXPECT_EQ((*s)[i].seed, (*again)[i].seed);

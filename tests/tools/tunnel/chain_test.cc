@@ -305,6 +305,40 @@ TEST(MeasurementChain, PureDelayGivesLinearPhase) {
   EXPECT_LT(worst_mag, 2e-3);
 }
 
+// The camera's calibration K (gains and cross-talk) is linear: H1 with K is K times
+// H1 without it, line by line (same seed, noise free: to rounding), and near the truth
+// K H (the leakage of the f-proportional plant aside, 1e-2).
+TEST(MeasurementChain, SensorCalibrationMixesTheReadings) {
+  ChainOptions o = QuietChain();
+  o.response_cap_hz = 200.0;
+  PlantFunction two = [](double f) -> StatusOr<PlantResponse> {
+    Eigen::VectorXcd h(2);
+    h << 1e-3, cd(0.0, 2e-4 * f);
+    return PlantResponse{h, Eigen::VectorXcd::Zero(2)};
+  };
+  auto plain = RunChain(two, 2, 10.0, o, 5);
+  const Eigen::MatrixXd K = (Eigen::MatrixXd(2, 2) << 1.2, 0.05, -0.1, 0.85).finished();
+  o.sensor_calibration = K;
+  auto r = RunChain(two, 2, 10.0, o, 5);
+  ASSERT_TRUE(r.ok() && plain.ok()) << r.status();
+  const WelchResult& w = r->welch;
+  int lines = 0;
+  for (size_t k = 0; k < w.frequency_hz.size(); ++k) {
+    const double f = w.frequency_hz[k];
+    if (f < 1.0 || f > 15.0) continue;
+    const Eigen::VectorXcd mixed = K * plain->welch.H.col(static_cast<Eigen::Index>(k));
+    const Eigen::VectorXcd truth = K * (*two(f)).flap;
+    for (int s = 0; s < 2; ++s) {
+      EXPECT_LT(std::abs(w.H(s, k) - mixed(s)), 1e-9 * std::abs(mixed(s))) << f << " sensor " << s;
+      EXPECT_LT(std::abs(w.H(s, k) / truth(s) - 1.0), 1e-2) << f << " sensor " << s;
+    }
+    ++lines;
+  }
+  EXPECT_GT(lines, 20);
+  o.sensor_calibration = Eigen::MatrixXd::Identity(3, 3);
+  EXPECT_FALSE(RunChain(two, 2, 10.0, o, 5).ok());
+}
+
 // A camera clock fast by eps: frame n is taken at n T (1 + eps), a delay growing over the
 // record; the Welch estimate sees its mean over the analysed frames, eps * t_mid, where
 // t_mid is the middle of the analysed record (after the lead-in).

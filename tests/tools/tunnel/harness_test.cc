@@ -135,7 +135,7 @@ class HarnessRun : public ::testing::Test {
     std::vector<CaseSpec> cases(3);
     cases[0].id = "c001";
     cases[1].id = "c002", cases[1].effects = {"actuator"}, cases[1].tier = "high";
-    cases[2].id = "c003", cases[2].effects = {"tip_store"}, cases[2].tier = "high";
+    cases[2].id = "c003", cases[2].effects = {"sensor_calibration"}, cases[2].tier = "high";
     for (int i = 0; i < 3; ++i) cases[i].seed = 100 + i;
     const Status st = WriteSuite(dir_.string(), "test", 1, *model,
                                  std::string(AEROMU_SOURCE_DIR) + "/models/kth-labwing.toml", cases, s);
@@ -169,7 +169,7 @@ TEST_F(HarnessRun, SealedTruthIsApartFromTheData) {
     std::stringstream ss;
     ss << f.rdbuf();
     EXPECT_EQ(ss.str().find("actuator"), std::string::npos) << e.path();
-    EXPECT_EQ(ss.str().find("tip_store"), std::string::npos) << e.path();
+    EXPECT_EQ(ss.str().find("sensor_calibration"), std::string::npos) << e.path();
   }
   auto rows = ReadMeasuredCsv((dir_ / "cases/c001/frf.csv").string());
   ASSERT_TRUE(rows.ok());

@@ -99,7 +99,11 @@ StatusOr<CaseResult> GenerateCase(const aeroelastic::WingModel& nominal, const C
     chain.camera.exposure_s = spec.timing.exposure_s;
     chain.camera.exposure_offset_s = spec.timing.exposure_offset_s;
   }
+  chain.sensor_calibration = spec.sensor_calibration;
   const int S = truth.sensors();
+  if (chain.sensor_calibration.size() != 0 &&
+      (chain.sensor_calibration.rows() != S || chain.sensor_calibration.cols() != S))
+    return InvalidArgument("case " + spec.id + ": sensor_calibration is not sensors x sensors");
   std::vector<double> coh;
   double d2 = 0.0;
   int nd = 0;
@@ -115,8 +119,9 @@ StatusOr<CaseResult> GenerateCase(const aeroelastic::WingModel& nominal, const C
     for (size_t k = 0; k < w.frequency_hz.size(); ++k) {
       const double f = w.frequency_hz[k];
       if (f < s.band_lo_hz - 1e-9 || f > s.band_hi_hz + 1e-9) continue;
-      AEROMU_ASSIGN_OR_RETURN(const TruthResponse with, EvaluateTruthResponse(truth, f, u));
+      AEROMU_ASSIGN_OR_RETURN(TruthResponse with, EvaluateTruthResponse(truth, f, u));
       Eigen::VectorXcd without = with.flap;
+      if (chain.sensor_calibration.size() != 0) with.flap = chain.sensor_calibration * with.flap;
       if (base) {
         AEROMU_ASSIGN_OR_RETURN(const TruthResponse b, EvaluateTruthResponse(*base, f, u));
         without = b.flap;

@@ -112,7 +112,7 @@ Status DrawEffect(const std::string& name, const std::string& tier, Random& r,
     w.k_w = r.Uniform(0.2, 0.6);
     c->wing.wall = w;
     p = {{"blockage", w.blockage}, {"lift_interference", w.lift_interference}, {"k_w", w.k_w}};
-  } else if (name == "tip_store") {
+  } else if (name == "mounted_store") {
     TipStore s;
     s.mass = Magnitude(r, tier, 0.02, 0.15);
     s.frequency_hz = r.Uniform(2.5, 11.0);
@@ -122,6 +122,27 @@ Status DrawEffect(const std::string& name, const std::string& tier, Random& r,
     c->wing.store = s;
     p = {{"mass_kg", s.mass}, {"frequency_hz", s.frequency_hz}, {"damping_ratio", s.damping_ratio},
          {"y_m", s.y}, {"x_m", s.x}};
+  } else if (name == "sensor_calibration") {
+    // Out of the library: the markers' depth calibration off per marker (a scale error of
+    // each sensor, of both signs, the largest `g`) and cross-talk of a quarter of that from
+    // one neighbouring marker (blob overlap). No candidate scales sensors apart.
+    const int S = static_cast<int>(w.sensors.size());
+    if (S < 2) return InvalidArgument("effect sensor_calibration: needs at least 2 sensors");
+    const double g = Magnitude(r, tier, 0.04, 0.3);
+    std::vector<double> u(static_cast<std::size_t>(S));
+    double top = 0.0;
+    for (double& v : u) top = std::max(top, std::abs(v = r.Uniform(-1.0, 1.0)));
+    Eigen::MatrixXd K = Eigen::MatrixXd::Identity(S, S);
+    std::vector<double> gains, crosstalk;
+    for (int s = 0; s < S; ++s) {
+      K(s, s) += g * u[static_cast<std::size_t>(s)] / top;
+      const int t = (s + 1 + r.Index(S - 1)) % S;
+      K(s, t) += 0.25 * g * r.Uniform(-1.0, 1.0);
+      gains.push_back(K(s, s));
+      crosstalk.push_back(K(s, t));
+    }
+    c->sensor_calibration = K;
+    p = {{"largest_gain_error", g}, {"gain", gains}, {"crosstalk", crosstalk}};
   } else {
     return InvalidArgument("effect \"" + name + "\": not an effect of the virtual tunnel");
   }
@@ -140,6 +161,7 @@ Status DrawCase(CaseSpec* c, const structure::WingStructure& nominal, const Draw
   c->wing = WingEffects{};
   c->actuator = ActuatorSimOptions{};
   c->timing = CameraOptions{};
+  c->sensor_calibration.resize(0, 0);
   StructuralJitter& j = c->wing.jitter;
   j.EI = 1.0 + jitter * r.Uniform(-1.0, 1.0);
   j.GJ = 1.0 + jitter * r.Uniform(-1.0, 1.0);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
 #include "tools/tunnel/chain/actuator_sim.h"
@@ -15,19 +16,20 @@
 
 namespace aeromu::tunnel {
 
-/// Effect classes of the diagnosis contract; "tip_store" is outside the diagnoser's
-/// library and counts as "unexplained".
+/// Effect classes of the diagnosis contract; "sensor_calibration" is outside the
+/// diagnoser's library and counts as "unexplained".
 inline const std::vector<std::string>& LibraryEffects() {
   static const std::vector<std::string> kEffects = {
       "end_plates",  "flap_effectiveness", "actuator",         "sensor_delay",
-      "structural_damping", "added_mass",  "root_flexibility", "wall_blockage"};
+      "structural_damping", "added_mass",  "root_flexibility", "wall_blockage",
+      "mounted_store"};
   return kEffects;
 }
 inline const std::vector<std::string>& OutOfLibraryEffects() {
-  static const std::vector<std::string> kEffects = {"tip_store"};
+  static const std::vector<std::string> kEffects = {"sensor_calibration"};
   return kEffects;
 }
-/// The label a perfect diagnosis gives an effect ("tip_store" -> "unexplained").
+/// The label a perfect diagnosis gives an effect ("sensor_calibration" -> "unexplained").
 std::string ExpectedLabel(const std::string& effect);
 
 struct CaseSpec {
@@ -40,6 +42,9 @@ struct CaseSpec {
   WingEffects wing;
   ActuatorSimOptions actuator;  ///< ideal unless the actuator effect is on
   CameraOptions timing;         ///< only latency, drift, exposure offset are used from here
+  /// The optical system's calibration of the marker deflections (sensor_calibration):
+  /// reading = K z over the sensors, K = gains on the diagonal plus cross-talk; empty = I.
+  Eigen::MatrixXd sensor_calibration;
   std::vector<std::string> Labels() const;  ///< expected diagnosis labels, ["none"] if none
 };
 

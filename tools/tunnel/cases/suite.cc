@@ -37,7 +37,8 @@ StatusOr<std::vector<CaseSpec>> MakeSuite(const std::string& name, std::uint64_t
     add({}, "");
     add({"actuator"}, "high");
     add({"added_mass"}, "high");
-    add({"tip_store"}, "high");
+    add({"mounted_store"}, "high");
+    add({"sensor_calibration"}, "high");
   } else if (name == "full") {
     for (const std::string& e : LibraryEffects())
       for (const char* tier : {"low", "high"})

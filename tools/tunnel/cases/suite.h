@@ -17,8 +17,10 @@
 
 namespace aeromu::tunnel {
 
-/// "ci": none, actuator, added_mass and the out-of-library store (4 cases).
-/// "full": every library effect at both tiers x 3, none x 6, store x 6, 10 pairs (70).
+/// "ci": none, actuator, added_mass, a mounted store and the out-of-library sensor
+/// calibration (5 cases).
+/// "full": every library effect at both tiers x 3, none x 6, sensor calibration x 6,
+/// 10 pairs (76).
 /// Case order is shuffled by the seed; ids are c001, c002, ...
 StatusOr<std::vector<CaseSpec>> MakeSuite(const std::string& name, std::uint64_t seed);
 

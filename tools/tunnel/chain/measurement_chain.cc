@@ -82,6 +82,17 @@ StatusOr<ChainResult> RunChain(const PlantFunction& plant, int sensors, double u
       Y[s][k] = taper * y;
     }
   }
+  if (o.sensor_calibration.size() != 0) {
+    if (o.sensor_calibration.rows() != sensors || o.sensor_calibration.cols() != sensors)
+      return InvalidArgument("chain: sensor_calibration must be sensors x sensors");
+    const std::vector<std::vector<cd>> Z = Y;
+    for (int s = 0; s < sensors; ++s)
+      for (size_t k = 0; k < D.size(); ++k) {
+        cd v = 0.0;
+        for (int t = 0; t < sensors; ++t) v += o.sensor_calibration(s, t) * Z[t][k];
+        Y[s][k] = v;
+      }
+  }
   ChainResult out;
   out.frames = frames;
   out.command_rms_rad = Rms(cmd);

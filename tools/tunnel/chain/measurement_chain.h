@@ -4,7 +4,7 @@
 // (camera.h) and Welch's H1 of command -> camera frames (welch.h). The wing is linear:
 // y is filtered exactly on the periodic record, Y(f) = H_flap(f) Delta(f) +
 // H_gust(f) A_g(f) for every line of the record up to response_cap_hz (cosine taper
-// over its top 15 %), zero above.
+// over its top 15 %), zero above; the camera reads K Y (its calibration) with its noise.
 #pragma once
 
 #include <cstdint>
@@ -37,6 +37,9 @@ struct ChainOptions {
   ActuatorSimOptions actuator;
   TurbulenceOptions turbulence;
   CameraOptions camera;          ///< one camera for all sensors, independent noise per sensor
+  /// The camera's calibration of the marker deflections: what it reads of sensor s is
+  /// sum_t K(s, t) z_t (gains and cross-talk), before its noise; empty = exact (K = I).
+  Eigen::MatrixXd sensor_calibration;
   WelchOptions welch;
   Status Validate() const;
 };

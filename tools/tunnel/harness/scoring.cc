@@ -11,7 +11,7 @@ namespace aeromu::tunnel {
 const std::vector<std::string>& DiagnosisClasses() {
   static const std::vector<std::string> kClasses = {
       "none", "end_plates", "flap_effectiveness", "actuator", "sensor_delay", "structural_damping",
-      "added_mass", "root_flexibility", "wall_blockage", "unexplained"};
+      "added_mass", "root_flexibility", "wall_blockage", "mounted_store", "unexplained"};
   return kClasses;
 }
 

@@ -3,7 +3,8 @@
 // box displacements interpolate the FE DOFs linearly, so the two agree to rounding
 // (1e-11 of the largest entry) on a clamped wing, with root springs (two more free
 // DOFs), with an end plate (the plate boxes follow the tip slope) and with a lagged
-// flap effectiveness (the flap column is solved as before). A second wing of other
+// flap effectiveness (the flap column is solved as before), and with a mounted
+// store (its DOF carries no load; one more mode). A second wing of other
 // masses on the same lattice is served the first one's K and still agrees.
 #include <gtest/gtest.h>
 
@@ -47,6 +48,9 @@ TEST(DofBasis, GivesTheDirectSolvesForcesWithRootSpringsAPlateAndALaggedFlap) {
   lag.flap->effectiveness = 0.7;
   lag.flap->effectiveness_lag = 1.5;
   EXPECT_LT(Mismatch(lag, 0.0, 0.4), 1e-11) << "flap effectiveness";
+  structure::WingStructure store = FlappedRectangle();
+  store.mounted_stores.push_back({1.5, 0.1, 0.05, 4.0, 0.03});
+  EXPECT_LT(Mismatch(store, 0.0, 0.4), 1e-11) << "mounted store";
 }
 
 TEST(DofBasis, AnotherMassOnTheSameLatticeReusesKAndStillAgrees) {
