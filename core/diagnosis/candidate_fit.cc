@@ -32,8 +32,7 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
   prob.Bounds(&lo, &hi);
   // Starts: the spec's values (or the caller's), then a scan of each effect's first parameter.
   std::vector<double> x0 = prob.Point(o.start, o.start_omega_factors, o.start_correction);
-  const bool warm = o.start_correction.c.rows() == L.correction_rows &&
-                    o.start_correction.c.cols() == L.correction_cols;
+  const bool warm = prob.WarmCorrection(o.start_correction);
   x0 = Clamp(x0, lo, hi);
   // The best start from x0 and the null effect, then a scan of the first parameter,
   // where the effect's size lives. The root springs are scanned together (a compliant
@@ -162,7 +161,7 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
     return r;
   };
   double start_cost = 0.0;
-  const bool warm_nuisance = warm || o.start_omega_factors.size() == L.n_modes;
+  const bool warm_nuisance = warm || (o.start_omega_factors.size() > 0 && o.start_omega_factors.size() <= L.n_modes);
   const std::vector<double> start = best_start(x0, !(moves_modes && warm_nuisance), &start_cost);
   Solved fit = solve(start, start_cost);
   // Effects that move the modes also start from the nominal nuisance (factors 1, no

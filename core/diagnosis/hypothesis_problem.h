@@ -21,6 +21,7 @@ namespace aeromu::diagnosis::internal {
 struct Layout {
   std::vector<EffectSpec> specs;
   int n_effect = 0, n_modes = 0;
+  int store_modes = 0;  ///< Of n_modes, the mounted stores' own.
   int correction_rows = 0, correction_cols = 0;
   int n_correction() const { return 2 * correction_rows * correction_cols; }
   int first_correction() const { return n_effect + n_modes; }
@@ -36,8 +37,8 @@ class HypothesisProblem {
       layout_.n_effect += static_cast<int>(layout_.specs.back().params.size());
     }
     // A mounted store brings its own mode (structure::WingStructure::KeptModes).
-    layout_.n_modes = fm.nominal_system().system.num_modes() +
-                      static_cast<int>(std::count(h.effects.begin(), h.effects.end(), Effect::kMountedStore));
+    layout_.store_modes = static_cast<int>(std::count(h.effects.begin(), h.effects.end(), Effect::kMountedStore));
+    layout_.n_modes = fm.nominal_system().system.num_modes() + layout_.store_modes;
     if (o.aero_correction != AeroCorrectionForm::kNone) {
       const int terms = o.aero_correction == AeroCorrectionForm::kPerTerm ? fm.circulation_terms() : 0;
       on_terms_ = terms > 0;
@@ -45,6 +46,7 @@ class HypothesisProblem {
                                 : on_terms_                                   ? terms
                                                                               : layout_.n_modes;
       layout_.correction_cols = std::max(0, o.aero_correction_degree) + 1;
+      rows_per_mode_ = !on_terms_ && o.aero_correction != AeroCorrectionForm::kCommon;
     }
     const DataSet& d = fm.data();
     train_.resize(d.num_speeds());
@@ -74,15 +76,24 @@ class HypothesisProblem {
         const double v = (e < values.size() && k < values[e].size()) ? values[e][k] : p.start;
         x.push_back(p.log ? std::log(v) : v);
       }
-    for (int j = 0; j < layout_.n_modes; ++j) x.push_back(omega_factors.size() == layout_.n_modes ? omega_factors(j) : 1.0);
-    const bool warm =
-        correction.c.rows() == layout_.correction_rows && correction.c.cols() == layout_.correction_cols;
+    // A hypothesis with a mounted store has one mode more than its start may have: at the
+    // store's null (the stiffest mount) its mode is the highest, so the start's factors and
+    // per-mode rows carry over to the wing's modes and the store's mode starts at 1 and 0.
+    const bool warm_factors = omega_factors.size() > 0 && omega_factors.size() <= layout_.n_modes;
+    for (int j = 0; j < layout_.n_modes; ++j) x.push_back(warm_factors && j < omega_factors.size() ? omega_factors(j) : 1.0);
+    const bool warm = WarmCorrection(correction);
     for (int r = 0; r < layout_.correction_rows; ++r)
       for (int j = 0; j < layout_.correction_cols; ++j) {
-        x.push_back(warm ? correction.c(r, j).real() : 0.0);
-        x.push_back(warm ? correction.c(r, j).imag() : 0.0);
+        const bool has = warm && r < correction.c.rows();
+        x.push_back(has ? correction.c(r, j).real() : 0.0);
+        x.push_back(has ? correction.c(r, j).imag() : 0.0);
       }
     return x;
+  }
+  /// `correction` can start this hypothesis's: the same form, at most the store's rows fewer.
+  bool WarmCorrection(const AeroCorrection& correction) const {
+    return correction.c.cols() == layout_.correction_cols && correction.c.rows() <= layout_.correction_rows &&
+           correction.c.rows() >= layout_.correction_rows - (rows_per_mode_ ? layout_.store_modes : 0);
   }
 
   std::vector<std::vector<double>> Values(const double* x) const {
@@ -258,6 +269,7 @@ class HypothesisProblem {
   mutable std::list<Built> built_;  // most recent first
   mutable int evaluations_ = 0;
   bool on_terms_ = false;
+  bool rows_per_mode_ = false;  // the correction's rows are the modes (kPerMode)
 };
 
 // The Jacobian: forward differences inside the bounds for the effect columns,

@@ -246,6 +246,28 @@ TEST(Diagnose, APairEndsNoWorseThanItsBetterSingle) {
   EXPECT_LE(pair->chi2_train, single->chi2_train * (1.0 + 1e-3));
 }
 
+// A mounted store's fit contains `none` (the store at its null, its mode the highest):
+// started from the `none` fit's frequency factors and per-mode correction, which have one
+// row fewer than its own, it ends no worse than `none` on data it cannot explain (a
+// blockage, whose q change the correction has partly absorbed). Before the start carried
+// over, the development suite s78s/c010 and c020 ended at 1.13 and 1.04 times none's chi^2.
+TEST(Diagnose, AMountedStoreEndsNoWorseThanNone) {
+  aeroelastic::WingModel truth = Kth();
+  truth.aero.blockage = 0.1;
+  const DiagnosisOptions o = Options();
+  auto setup = SetUpDiagnosis(Kth(), Synthetic(truth, 0.95, 29, 17), o);
+  ASSERT_TRUE(setup.ok()) << setup.status().message();
+  auto none = FitNone(*setup, o);
+  ASSERT_TRUE(none.ok()) << none.status().message();
+  FitOptions fo = o.fit;
+  fo.start_omega_factors = none->omega_factors;  // as FitSingles starts every single
+  fo.start_correction = none->aero_correction;
+  auto store = FitHypothesis(*setup->forward, Hypothesis{{Effect::kMountedStore}}, fo);
+  ASSERT_TRUE(store.ok()) << store.status().message();
+  ASSERT_EQ(store->omega_factors.size(), none->omega_factors.size() + 1);
+  EXPECT_LE(0.5 * store->chi2_train + store->prior_cost, (0.5 * none->chi2_train + none->prior_cost) * (1.0 + 1e-9));
+}
+
 // The pair's partner is the one the score test at the best single's optimum asks
 // for (partner_score.h), not the singles' runner-up: with a latency and three times
 // the modal damping, the servo (the latency's twin) and the root springs rank above

@@ -15,7 +15,7 @@ scored with the knobs tuned on the others.
 import json, glob, math, os, sys, itertools
 args = sys.argv[1:]
 if len(args) < 2 or len(args) % 2: sys.exit(__doc__)
-EFF = ['end_plates','flap_effectiveness','actuator','sensor_delay','structural_damping','added_mass','root_flexibility','wall_blockage']
+EFF = ['end_plates','flap_effectiveness','actuator','sensor_delay','structural_damping','added_mass','root_flexibility','wall_blockage','mounted_store']
 recs = []
 for suite, runs in zip(args[0::2], args[1::2]):
     for f in sorted(glob.glob(runs + '/*.json')):
