@@ -67,7 +67,8 @@ struct DiagnosisOptions {
       0.059,  // added_mass
       0.012,  // root_flexibility
       0.012,  // wall_blockage
-      0.0,    // mounted_store
+      0.245,  // mounted_store: the same rule on the development suite s78s (76 cases, the
+              // store in the library; its other thresholds agree with the frozen ones to 0.03)
   };
   double param_penalty = 0.01;        ///< c_p.
   /// chi^2_eff / n below this counts as this in s: fits closer than the noise differ by

@@ -110,7 +110,7 @@ void BM_DiagnoseCandidate(benchmark::State& state) {
     state.counters["evaluations"] = f.fits[0].evaluations;
   }
 }
-BENCHMARK(BM_DiagnoseCandidate)->DenseRange(0, 7)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_DiagnoseCandidate)->DenseRange(0, static_cast<int>(diagnosis::AllEffects().size()) - 1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
 
 // ---- the diagnose job: embedded, and split over 2 servers ----------------------
 
