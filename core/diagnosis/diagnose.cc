@@ -304,17 +304,23 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   // The written models' flutter points are kept for "before" and "after" below.
   std::vector<double> flutter_term(done.size(), 0.0), flutter_speed(done.size(), 0.0);
   std::vector<std::optional<FlutterPoint>> flutter_of(done.size());
+  // A model's flutter point on `speeds`: its table must reach their lowest speed, below the
+  // data's (a model with a stiff mounted store keeps a higher wing mode, whose k at half the
+  // lowest tunnel speed is past the data's table: the p-k refused it and its flutter point
+  // was taken as none in range, 50 of the sealed s2027 cases' store fits).
+  auto flutter_of_model = [&](const aeroelastic::WingModel& m) {
+    StatusOr<aeroelastic::WingSystem> ws = fm.Build(m, *std::min_element(speeds.begin(), speeds.end()));
+    return ws.ok() ? Flutter(ws->system, speeds) : FlutterPoint{};
+  };
   if (o.measured_flutter && o.flutter_speed_sigma > 0.0) {
     ForEach(o.parallel_for, static_cast<int>(done.size()), [&](int i) {
       flutter_speed[i] = std::nan("");
       if (i == 0) {
-        flutter_of[0] = Flutter(nominal, speeds);
+        flutter_of[0] = flutter_of_model(fm.nominal());
       } else {
         StatusOr<aeroelastic::WingModel> m = fm.ModelWith(done[i].hypothesis, done[i].values);
         if (!m.ok()) return;
-        StatusOr<aeroelastic::WingSystem> ws = fm.Build(*m);
-        if (!ws.ok()) return;
-        flutter_of[i] = Flutter(ws->system, speeds);
+        flutter_of[i] = flutter_of_model(*m);
       }
       if (flutter_of[i]->found) flutter_speed[i] = flutter_of[i]->speed_m_s;
     });
@@ -503,8 +509,8 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   std::optional<double> ab, aa;
   ForEach(o.parallel_for, 4 + static_cast<int>(groups.size()), [&](int i) {
     switch (i) {
-      case 0: res.flutter_before = flutter_of[0] ? *flutter_of[0] : Flutter(nominal, speeds); break;
-      case 1: res.flutter_after = flutter_of[written] ? *flutter_of[written] : Flutter(after.system, speeds); break;
+      case 0: res.flutter_before = flutter_of[0] ? *flutter_of[0] : flutter_of_model(fm.nominal()); break;
+      case 1: res.flutter_after = flutter_of[written] ? *flutter_of[written] : flutter_of_model(updated); break;
       case 2: ab = AlphaRequired(nominal, fm.nominal(), d, o.alpha_points); break;
       case 3: aa = AlphaRequired(after.system, updated, d, o.alpha_points); break;
       default: tested[i - 4] = TestGroup(nominal, groups[i - 4], group_points, group_options);

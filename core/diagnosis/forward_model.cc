@@ -107,8 +107,11 @@ StatusOr<ForwardModel> ForwardModel::Create(const aeroelastic::WingModel& nomina
   return fm;
 }
 
-StatusOr<aeroelastic::WingSystem> ForwardModel::Build(const aeroelastic::WingModel& model) const {
-  return aeroelastic::BuildWingSystem(model, "", nullptr, build_options_);
+StatusOr<aeroelastic::WingSystem> ForwardModel::Build(const aeroelastic::WingModel& model,
+                                                       double min_speed_m_s) const {
+  aeroelastic::WingSystemOptions o = build_options_;
+  if (min_speed_m_s > 0.0 && min_speed_m_s < o.min_speed_m_s) o.min_speed_m_s = min_speed_m_s;
+  return aeroelastic::BuildWingSystem(model, "", nullptr, o);
 }
 
 StatusOr<aeroelastic::AeroelasticSystem> ForwardModel::FitBuild(const aeroelastic::WingModel& model,

@@ -87,8 +87,9 @@ class ForwardModel {
   /// place where no effect changes the modes or the aerodynamic table, a build otherwise.
   StatusOr<aeroelastic::AeroelasticSystem> SystemWith(const Hypothesis& h,
                                                       const std::vector<std::vector<double>>& values) const;
-  /// The full build of `model` with the options of this data set.
-  StatusOr<aeroelastic::WingSystem> Build(const aeroelastic::WingModel& model) const;
+  /// The full build of `model` with the options of this data set; `min_speed_m_s` below the
+  /// data's lowest speed extends its table to that speed (a flutter sweep that starts lower).
+  StatusOr<aeroelastic::WingSystem> Build(const aeroelastic::WingModel& model, double min_speed_m_s = 0.0) const;
   /// The fits' build: the same model on a table that covers only the data's k range.
   /// `lattice_fixed`: the fit keeps the lattice (no plate height in it), so the
   /// DLM's per-DOF solve is cached across its steps (dlm::DlmOptions::dof_basis).

@@ -124,6 +124,29 @@ TEST(Diagnose, AMeasuredFlutterPointScoresEachWrittenModelsFlutterSpeed) {
   }
 }
 
+// On the default flutter grid (from half the lowest tunnel speed) every hypothesis's written
+// model has its flutter point, the stiff-mounted store's included: its model keeps one more
+// wing mode, whose reduced frequency at 3 m/s lies past a table built for the data's 6 m/s,
+// and the p-k refused it (the store's flutter point was "none in range" in 50 of the 76
+// sealed s2027 cases).
+TEST(Diagnose, EveryWrittenModelHasItsFlutterPointOnTheDefaultGrid) {
+  const aeroelastic::WingModel m = Kth();
+  DiagnosisOptions o = Options();
+  o.flutter_speeds_m_s.clear();  // 157 speeds from 3 to 42 m/s
+  o.mu_val_points_per_cell = 0;
+  o.candidates = {Effect::kAddedMass, Effect::kMountedStore};
+  o.measured_flutter = MeasuredFlutter{17.0, 3.0, "onset"};
+  auto setup = SetUpDiagnosis(m, Synthetic(m, 0.95, 29, 7), o);
+  ASSERT_TRUE(setup.ok()) << setup.status();
+  std::vector<FitResult> fits;
+  ASSERT_NO_FATAL_FAILURE(NoneAndSingles(*setup, o, &fits));
+  // The store at its stiffest mount, as the fits leave it on data without one.
+  fits[2].values[0][0] = SpecFor(Effect::kMountedStore, m).params[0].hi;
+  auto r = ConcludeDiagnosis(*setup, fits, o);
+  ASSERT_TRUE(r.ok()) << r.status();
+  for (const auto& h : r->hypotheses) EXPECT_TRUE(std::isfinite(h.flutter_speed_m_s)) << h.name;
+}
+
 TEST(Diagnose, RecoversASensorDelayWithinItsInterval) {
   aeroelastic::WingModel truth = Kth();
   for (auto& s : truth.structure.sensors) s.delay_s = 0.012;
