@@ -49,7 +49,7 @@ struct DiagnosisOptions {
   /// for (partner_score.h), when that is not among the runners-up.
   bool pair_partner_by_score = true;
   // Frozen from the development suites (virtual tunnel, seeds 77, 78 and 79, 210 cases,
-  // diagnosed on the doublet lattice; never the sealed seed 2026), docs/diagnosis.md
+  // diagnosed on the doublet lattice; never the sealed seeds 2026 and 2027), docs/diagnosis.md
   // "Calibration".
   double effect_threshold = 0.02;     ///< delta_0, for every effect ...
   /// ... plus this effect's own delta_e (indexed by Effect; missing = 0): how much

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Calibrates the diagnosis's ranking (DiagnosisOptions) on a DEVELOPMENT suite's diagnose
-JSONs (diagnose_suite.py), never on the sealed seed 2026 (docs/diagnosis.md, "Calibration"):
+JSONs (diagnose_suite.py), never on the sealed seeds 2026 and 2027 (docs/diagnosis.md, "Calibration"):
 per-effect thresholds delta_e = the Q-quantile (default 0.6) of ln(chi2_none / chi2_e) over
 the cases without e, then delta_0, kappa and the `unexplained` rule by coordinate search
 (objective top-1 + top-3/2 - Brier/2), and a half-split check. The servo holds the
