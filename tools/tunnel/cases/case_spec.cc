@@ -124,8 +124,8 @@ Status DrawEffect(const std::string& name, const std::string& tier, Random& r,
          {"y_m", s.y}, {"x_m", s.x}};
   } else if (name == "sensor_calibration") {
     // Out of the library: the markers' depth calibration off per marker (a scale error of
-    // each sensor, of both signs, the largest `g`) and cross-talk of a quarter of that from
-    // one neighbouring marker (blob overlap). No candidate scales sensors apart.
+    // each sensor, of both signs, the largest `g`) and cross-talk of up to a quarter of that
+    // from one other marker (blob overlap). No candidate scales sensors apart.
     const int S = static_cast<int>(w.sensors.size());
     if (S < 2) return InvalidArgument("effect sensor_calibration: needs at least 2 sensors");
     const double g = Magnitude(r, tier, 0.04, 0.3);
