@@ -161,7 +161,7 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
     return r;
   };
   double start_cost = 0.0;
-  const bool warm_nuisance = warm || (o.start_omega_factors.size() > 0 && o.start_omega_factors.size() <= L.n_modes);
+  const bool warm_nuisance = warm || prob.WarmFactors(o.start_omega_factors);
   const std::vector<double> start = best_start(x0, !(moves_modes && warm_nuisance), &start_cost);
   Solved fit = solve(start, start_cost);
   // Effects that move the modes also start from the nominal nuisance (factors 1, no

@@ -79,7 +79,7 @@ class HypothesisProblem {
     // A hypothesis with a mounted store has one mode more than its start may have: at the
     // store's null (the stiffest mount) its mode is the highest, so the start's factors and
     // per-mode rows carry over to the wing's modes and the store's mode starts at 1 and 0.
-    const bool warm_factors = omega_factors.size() > 0 && omega_factors.size() <= layout_.n_modes;
+    const bool warm_factors = WarmFactors(omega_factors);
     for (int j = 0; j < layout_.n_modes; ++j) x.push_back(warm_factors && j < omega_factors.size() ? omega_factors(j) : 1.0);
     const bool warm = WarmCorrection(correction);
     for (int r = 0; r < layout_.correction_rows; ++r)
@@ -89,6 +89,11 @@ class HypothesisProblem {
         x.push_back(has ? correction.c(r, j).imag() : 0.0);
       }
     return x;
+  }
+  /// `omega_factors` can start this hypothesis's: one per mode, or the stores' fewer.
+  bool WarmFactors(const Eigen::VectorXd& omega_factors) const {
+    return omega_factors.size() > 0 && omega_factors.size() <= layout_.n_modes &&
+           omega_factors.size() >= layout_.n_modes - layout_.store_modes;
   }
   /// `correction` can start this hypothesis's: the same form, at most the store's rows fewer.
   bool WarmCorrection(const AeroCorrection& correction) const {

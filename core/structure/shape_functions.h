@@ -54,7 +54,7 @@ struct DofMap {
   bool root_twist = false;  ///< theta(0) free (root torsion spring)
   int stores = 0;           ///< Mounted stores, one DOF each (WingStructure::mounted_stores).
 
-  int size() const { return 3 * elements + (root_slope ? 1 : 0) + (root_twist ? 1 : 0) + stores; }
+  int size() const { return StoreIndex(stores); }
   int RootSlopeIndex() const { return root_slope ? 3 * elements : -1; }
   int RootTwistIndex() const { return root_twist ? 3 * elements + (root_slope ? 1 : 0) : -1; }
   /// Index of store s's deflection z_s.

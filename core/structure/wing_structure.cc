@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/common/format.h"
+#include "core/structure/assembly.h"
 
 namespace aeromu::structure {
 namespace {
@@ -96,8 +97,7 @@ Status WingStructure::Validate() const {
     return Bad("structure.elements", elements,
                "must be in [1, " + std::to_string(kMaxElements) +
                    "] (finer beam meshes lose accuracy to round-off, and 200 elements already converge)");
-  const int dofs = 3 * elements + (root_bending_stiffness ? 1 : 0) + (root_torsion_stiffness ? 1 : 0) +
-                   static_cast<int>(mounted_stores.size());
+  const int dofs = DofMapFor(*this, elements).size();
   if (modes < 1 || modes > std::min(dofs, kMaxModes)) {
     return Bad("structure.modes", modes,
                "must be in [1, " + std::to_string(std::min(dofs, kMaxModes)) + "] (free DOFs " +
@@ -181,10 +181,9 @@ Status WingStructure::Validate() const {
     const std::string p = "structure.mounted_stores[" + std::to_string(i) + "].";
     AEROMU_RETURN_IF_ERROR(RequireInSpan(p + "y", ms.y, semispan));
     AEROMU_RETURN_IF_ERROR(RequireFinite(p + "x", ms.x));
-    AEROMU_RETURN_IF_ERROR(RequireFinite(p + "mass", ms.mass));
-    if (!(ms.mass > 0.0)) return Bad(p + "mass", ms.mass, "must be > 0 kg");
-    AEROMU_RETURN_IF_ERROR(RequireFinite(p + "mount_frequency_hz", ms.mount_frequency_hz));
-    if (!(ms.mount_frequency_hz > 0.0 && ms.mount_frequency_hz <= 1e5))
+    AEROMU_RETURN_IF_ERROR(RequirePositive(p + "mass", ms.mass));
+    AEROMU_RETURN_IF_ERROR(RequirePositive(p + "mount_frequency_hz", ms.mount_frequency_hz));
+    if (ms.mount_frequency_hz > 1e5)
       return Bad(p + "mount_frequency_hz", ms.mount_frequency_hz, "must be in (0, 1e5] Hz");
     AEROMU_RETURN_IF_ERROR(RequireFinite(p + "mount_damping_ratio", ms.mount_damping_ratio));
     if (ms.mount_damping_ratio < 0.0 || ms.mount_damping_ratio > 1.0)

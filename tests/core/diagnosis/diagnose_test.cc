@@ -45,6 +45,16 @@ void ExpectWithinIntervals(const CandidateResult& c, const std::vector<double>& 
   }
 }
 
+// The first flutter onset of `model` in the lifting-line theory, on `speeds`.
+double FlutterSpeed(const aeroelastic::WingModel& model, const std::vector<double>& speeds) {
+  auto ws = aeroelastic::BuildWingSystem(model, "", nullptr, {});
+  EXPECT_TRUE(ws.ok());
+  auto pk = aeroelastic::SolvePk(ws->system, speeds);
+  EXPECT_TRUE(pk.ok());
+  const aeroelastic::FlutterCrossing* c = aeroelastic::FirstFlutterOnset(*pk);
+  return c ? c->speed_m_s : std::nan("");
+}
+
 // `none` and every single, in the order ConcludeDiagnosis takes them (as Diagnose does),
 // so that one set of fits can be concluded under several options.
 void NoneAndSingles(const DiagnosisSetup& setup, const DiagnosisOptions& o, std::vector<FitResult>* fits) {
@@ -209,13 +219,8 @@ TEST(Diagnose, RecoversAMountedStoreAndItsFlutterSpeed) {
   EXPECT_LT(r->held_out_chi2.after, 1.5);
   ASSERT_EQ(r->updated_model.structure.mounted_stores.size(), 1u);
   // The truth's flutter speed from its own model file, against before and after.
-  auto ws = aeroelastic::BuildWingSystem(truth, "", nullptr, {.theory = aero::Theory::kLiftingLine, .min_speed_m_s = 10.0});
-  ASSERT_TRUE(ws.ok()) << ws.status();
-  auto pkr = aeroelastic::SolvePk(ws->system, o.flutter_speeds_m_s);
-  ASSERT_TRUE(pkr.ok()) << pkr.status();
-  const aeroelastic::FlutterCrossing* onset = aeroelastic::FirstFlutterOnset(*pkr);
-  ASSERT_NE(onset, nullptr);
-  const double v_truth = onset->speed_m_s;
+  const double v_truth = FlutterSpeed(truth, o.flutter_speeds_m_s);
+  ASSERT_TRUE(std::isfinite(v_truth));
   ASSERT_TRUE(r->flutter_before.found && r->flutter_after.found);
   EXPECT_GT(std::abs(r->flutter_before.speed_m_s / v_truth - 1.0), 0.02);
   EXPECT_NEAR(r->flutter_after.speed_m_s / v_truth, 1.0, 0.01);
@@ -470,15 +475,6 @@ TEST(Diagnose, RecoversModalDampingPerMode) {
 }
 
 
-// The first flutter onset of `model` in the lifting-line theory, on `speeds`.
-double FlutterSpeed(const aeroelastic::WingModel& model, const std::vector<double>& speeds) {
-  auto ws = aeroelastic::BuildWingSystem(model, "", nullptr, {});
-  EXPECT_TRUE(ws.ok());
-  auto pk = aeroelastic::SolvePk(ws->system, speeds);
-  EXPECT_TRUE(pk.ok());
-  const aeroelastic::FlutterCrossing* c = aeroelastic::FirstFlutterOnset(*pk);
-  return c ? c->speed_m_s : std::nan("");
-}
 
 // Out of the library: an 80 g tip mass (a candidate) with a 30 % gain error on sensor y1
 // (no candidate has one). No fix leaves less than a fifth of the nominal's chi^2, so the
