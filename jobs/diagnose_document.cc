@@ -140,10 +140,10 @@ diagnosis::BeforeAfter GetBeforeAfter(const json& j, const char* key, const std:
 }
 
 json FlutterPointJson(const diagnosis::FlutterPoint& p) {
-  return {{"found", p.found}, {"speed_m_s", X(p.speed_m_s)}, {"frequency_hz", X(p.frequency_hz)}};
+  return {{"found", p.found}, {"speed_m_s", X(p.speed_m_s)}, {"frequency_hz", X(p.frequency_hz)}, {"error", p.error}};
 }
 diagnosis::FlutterPoint GetFlutterPoint(const json& j, const std::string& w) {
-  return {B(j, "found", w), D(j, "speed_m_s", w), D(j, "frequency_hz", w)};
+  return {B(j, "found", w), D(j, "speed_m_s", w), D(j, "frequency_hz", w), S(j, "error", w)};
 }
 
 // ---- the result's detail ---------------------------------------------------------
@@ -197,6 +197,11 @@ json Detail(const DiagnosisResult& r) {
   d["effects"] = r.effects;
   d["confounded_with"] = r.confounded_with;
   d["written_effects"] = r.written_effects;
+  json wp = json::array();
+  for (const auto& e : r.written_parameters)
+    wp.push_back({{"effect", e.effect}, {"param_names", e.param_names}, {"values", Doubles(e.values)},
+                  {"intervals", Pairs(e.intervals)}});
+  d["written_parameters"] = std::move(wp);
   d["failed_fits"] = FailedFitsJson(r.failed_fits);
   d["updated_model_toml"] = io::WriteModel(r.updated_model);
   d["held_out_chi2"] = BeforeAfterJson(r.held_out_chi2);
@@ -317,6 +322,16 @@ DiagnosisResult ReadDetail(const json& d, diagnosis::DataSet data) {
     r.written_effects = GetStrings(d, "written_effects", w);
   else if (r.effects != std::vector<std::string>{"none"} && r.effects != std::vector<std::string>{"unexplained"})
     r.written_effects = r.effects;
+  if (d.contains("written_parameters")) {  // an older server's document has none
+    const json& wp = A(d, "written_parameters", w);
+    for (std::size_t i = 0; i < wp.size(); ++i) {
+      const std::string ew = Item(w, "written_parameters", i);
+      diagnosis::WrittenEffect e{S(wp[i], "effect", ew), GetStrings(wp[i], "param_names", ew),
+                                 GetDoubles(wp[i], "values", ew), GetPairs(At(wp[i], "intervals", ew), ew + ".intervals")};
+      if (e.values.size() != e.param_names.size()) throw Bad{ew + ".values: one per parameter name"};
+      r.written_parameters.push_back(std::move(e));
+    }
+  }
   r.failed_fits = GetFailedFits(d, "failed_fits", w);
   StatusOr<aeroelastic::WingModel> m = io::ParseModel(S(d, "updated_model_toml", w), "diagnosis result");
   if (!m.ok()) throw Bad{w + ".updated_model_toml: " + m.status().message()};
@@ -425,6 +440,19 @@ json DiagnosisJson(const diagnosis::DiagnosisResult& r) {
   j["hypotheses"] = hyp;
   j["diagnosis"] = {{"effects", r.effects}, {"confounded_with", r.confounded_with},
                     {"written_effects", r.written_effects}};
+  // The written effects' values from the selected fit (a pair's own), as candidates' are.
+  json wparams = json::object(), wintervals = json::object();
+  for (const auto& e : r.written_parameters) {
+    json p = json::object(), iv = json::object();
+    for (std::size_t k = 0; k < e.param_names.size(); ++k) {
+      p[e.param_names[k]] = e.values[k];
+      if (k < e.intervals.size()) iv[e.param_names[k]] = {e.intervals[k].first, e.intervals[k].second};
+    }
+    wparams[e.effect] = std::move(p);
+    wintervals[e.effect] = std::move(iv);
+  }
+  j["diagnosis"]["params"] = std::move(wparams);
+  j["diagnosis"]["intervals"] = std::move(wintervals);
   j["failed_fits"] = FailedFitsJson(r.failed_fits);
   json sh;
   sh["held_out_chi2"] = {{"before", Num(r.held_out_chi2.before)}, {"after", Num(r.held_out_chi2.after)}};
@@ -434,6 +462,9 @@ json DiagnosisJson(const diagnosis::DiagnosisResult& r) {
   sh["phase_deg_rms"] = {{"before", Num(r.phase_deg_rms.before)}, {"after", Num(r.phase_deg_rms.after)}};
   sh["one_minus_frac"] = {{"before", Num(r.one_minus_frac.before)}, {"after", Num(r.one_minus_frac.after)}};
   sh["flutter"] = {{"before", FlutterJson(r.flutter_before)}, {"after", FlutterJson(r.flutter_after)}};
+  // null above is "no flutter in range" unless the model or its p-k failed: then why.
+  for (const auto& [key, p] : {std::pair{"before", &r.flutter_before}, std::pair{"after", &r.flutter_after}})
+    if (!p->error.empty()) sh["flutter"]["errors"][key] = p->error;
   if (r.measured_flutter) {
     const auto& m = *r.measured_flutter;
     sh["flutter"]["measured"] = {{"speed_m_s", m.speed_m_s}, {"frequency_hz", m.frequency_hz}, {"kind", m.kind}};

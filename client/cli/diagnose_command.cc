@@ -140,7 +140,8 @@ Status RunDiagnose(const DiagnoseArgs& a, std::ostream& out, std::ostream& err) 
     std::string text;
     AEROMU_RETURN_IF_ERROR(jobs::PrintDocument(j, &text));
     out << text << std::endl;
-  } else {    out << "model: " << r.model_name << " (" << r.theory << ")\n";
+  } else {
+    out << "model: " << r.model_name << " (" << r.theory << ")\n";
     out << "diagnosis:";
     for (const auto& e : r.effects) out << " " << e;
     if (r.partial_fix()) {
@@ -148,7 +149,13 @@ Status RunDiagnose(const DiagnoseArgs& a, std::ostream& out, std::ostream& err) 
       for (const auto& e : r.written_effects) out << " " << e;
       out << ")";
     }
-    out << "\n\n effect               probability  held-out chi2\n";
+    out << "\n";
+    for (const auto& e : r.written_parameters) {
+      out << " written " << e.effect << ":";
+      for (std::size_t k = 0; k < e.values.size(); ++k) out << " " << e.param_names[k] << " = " << e.values[k];
+      out << "\n";
+    }
+    out << "\n effect               probability  held-out chi2\n";
     for (const auto& c : r.candidates) {
       char line[128];
       std::snprintf(line, sizeof line, " %-20s %11.3f  %13.3g\n", c.effect.c_str(), c.probability, c.held_out_chi2);
@@ -158,6 +165,8 @@ Status RunDiagnose(const DiagnoseArgs& a, std::ostream& out, std::ostream& err) 
     out << "\nheld-out chi2: " << r.held_out_chi2.before << " -> " << r.held_out_chi2.after << "\n";
     if (r.flutter_before.found && r.flutter_after.found)
       out << "flutter: " << r.flutter_before.speed_m_s << " m/s -> " << r.flutter_after.speed_m_s << " m/s\n";
+    if (!r.flutter_before.error.empty()) out << "flutter before failed: " << r.flutter_before.error << "\n";
+    if (!r.flutter_after.error.empty()) out << "flutter after failed: " << r.flutter_after.error << "\n";
   }
   return Status::Ok();
 }

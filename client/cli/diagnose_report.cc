@@ -211,6 +211,16 @@ Status WriteReport(const std::string& dir, const diagnosis::DiagnosisResult& r, 
     md << "; confounded with:";
     for (const auto& c : r.confounded_with) md << " " << c;
   }
+  if (!r.written_parameters.empty()) {
+    md << "\n\nThe written model's values (the selected fit's own):\n\n"
+       << "| effect | parameter | value | 95 % interval |\n|---|---|---|---|\n";
+    for (const auto& e : r.written_parameters)
+      for (std::size_t k = 0; k < e.values.size(); ++k) {
+        md << "| " << e.effect << " | " << e.param_names[k] << " | " << e.values[k] << " | ";
+        if (k < e.intervals.size()) md << e.intervals[k].first << " – " << e.intervals[k].second;
+        md << " |\n";
+      }
+  }
   md << "\n\n## Which\n\n| effect | probability | held-out chi2 | parameters (95 % interval) |\n|---|---|---|---|\n";
   for (const auto& c : r.candidates) {
     md << "| " << c.effect << " | " << c.probability << " | " << c.held_out_chi2 << " | ";

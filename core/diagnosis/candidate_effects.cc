@@ -65,7 +65,7 @@ double RootStiffnessScale(const aeroelastic::WingModel& m, double structure::Sta
 
 EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
   const double L = model.structure.semispan, c = MeanChord(model), M = BeamMass(model);
-  EffectSpec s{e, {}, false, ""};
+  EffectSpec s{e, {}, false, false, ""};
   switch (e) {
     case Effect::kEndPlates:
       // A real plate has mass: areal density x height x tip chord at the tip's mid-chord,
@@ -109,6 +109,7 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
                   {"y_m", 0.3 * L, L, 0.8 * L, false, 0.8 * L},
                   {"x_m", 0.0, c, 0.5 * c, false, 0.5 * c}};
       s.rebuilds = true;
+      s.moves_modes = true;
       s.signature = "in-vacuum frequencies lower at every speed (a function of omega)";
       break;
     }
@@ -122,6 +123,7 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
       s.params = {{"root_bending_stiffness", 0.5 * kb, 3e4 * kb, 100.0 * kb, true, 3e4 * kb, 1e3 * kb},
                   {"root_torsion_stiffness", 0.5 * kt, 3e4 * kt, 100.0 * kt, true, 3e4 * kt, 1e3 * kt}};
       s.rebuilds = true;
+      s.moves_modes = true;
       s.signature = "frequencies lower at every speed, the bending/torsion modes most";
       break;
     }
@@ -144,6 +146,7 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
                   {"y_m", 0.3 * L, L, 0.95 * L, false, 0.95 * L},
                   {"x_m", 0.0, c, 0.5 * c, false, 0.5 * c}};
       s.rebuilds = true;
+      s.moves_modes = true;
       s.signature = "an extra resonance at the same frequency at every speed, the wing's modes pushed apart around it";
       break;
     }

@@ -49,6 +49,10 @@ struct EffectSpec {
   /// Modes or the aerodynamic table change with the parameters (a rebuild per
   /// evaluation); otherwise the nominal system is modified in place.
   bool rebuilds = false;
+  /// The in-vacuum modes change with the parameters (mass, springs, a store): the fit
+  /// also starts from the nominal nuisance, and a pair with it is fitted with its own
+  /// start scan when the best single leaves the data unexplained (diagnose.h).
+  bool moves_modes = false;
   /// The physical signature the evidence text quotes.
   std::string signature;
 };

@@ -73,9 +73,14 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
     }
     for (const FitOptions::Start& st : o.extra_starts)
       cost_at(Clamp(prob.Point(st.values, st.omega_factors, st.correction), lo, hi));
-    if (!o.start.empty()) return best;
+    if (!o.start.empty() && o.scan_effect < 0) return best;
     int k = 0;
-    for (const EffectSpec& s : L.specs) {
+    for (std::size_t e = 0; e < L.specs.size(); ++e) {
+      const EffectSpec& s = L.specs[e];
+      if (o.scan_effect >= 0 && static_cast<int>(e) != o.scan_effect) {
+        k += static_cast<int>(s.params.size());
+        continue;
+      }
       const std::vector<double> from = best;
       // The i-th of n points of parameter j's scan range, inside its bounds.
       auto at = [&](int j, int i, int n) {
@@ -128,8 +133,7 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
   bool rebuilds = false, moves_modes = false;
   for (const EffectSpec& s : L.specs) {
     rebuilds = rebuilds || s.rebuilds;
-    moves_modes = moves_modes || s.effect == Effect::kRootFlexibility || s.effect == Effect::kAddedMass ||
-                  s.effect == Effect::kMountedStore;
+    moves_modes = moves_modes || s.moves_modes;
   }
   so.max_num_iterations = rebuilds ? o.max_iterations_rebuild : o.max_iterations;
   so.function_tolerance = 1e-7;

@@ -49,6 +49,10 @@ struct FitOptions {
   /// Starting values per effect (physical, SpecFor order); empty = the spec's starts
   /// and a coarse scan of the first parameter.
   std::vector<std::vector<double>> start;
+  /// With `start` given, still scan this effect of the hypothesis (its index) from the
+  /// best start, as a fit without a start scans every effect: a pair's partner that the
+  /// best single's residual hides from its own single fit (-1 = no scan with a start).
+  int scan_effect = -1;
   /// Starting frequency factors and aerodynamic correction (e.g. the `none` fit's),
   /// so that a hypothesis that contains `none` starts no worse; empty = 1 and 0.
   Eigen::VectorXd start_omega_factors;

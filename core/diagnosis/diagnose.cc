@@ -58,13 +58,21 @@ HeldOutMetrics Metrics(const DataSet& d, const std::vector<std::complex<double>>
 FlutterPoint Flutter(const aeroelastic::AeroelasticSystem& s, const std::vector<double>& speeds) {
   FlutterPoint fp;
   auto pk = aeroelastic::SolvePk(s, speeds);
-  if (!pk.ok()) return fp;
+  if (!pk.ok()) {
+    fp.error = "the p-k failed: " + pk.status().message();
+    return fp;
+  }
   if (const aeroelastic::FlutterCrossing* c = aeroelastic::FirstFlutterOnset(*pk)) {
     fp.found = true;
     fp.speed_m_s = c->speed_m_s;
     fp.frequency_hz = c->frequency_hz;
   }
   return fp;
+}
+
+double LookElsewhere(const std::map<int, double>& by_fit, int i) {
+  const auto it = by_fit.find(i);
+  return it == by_fit.end() ? 0.0 : it->second;
 }
 
 // The lifting line's circulation terms (an end plate adds one).
@@ -214,8 +222,8 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   // score test's partner, started from the singles' values.
   std::map<std::string, PartnerScore> partner_scores;  // the score test's, per partner
   std::string score_test_base;
-  int score_test_done = -1;     // the score test's pair in `done`
-  double look_elsewhere = 0.0;  // its score's share for the choice of its partner
+  // Per fit in `done`: its score's share for the choice of its partner by the residual.
+  std::map<int, double> look_elsewhere;
   {
     std::vector<int> order;
     for (int i = 1; i < static_cast<int>(done.size()); ++i) order.push_back(i);
@@ -226,6 +234,8 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
         partners.push_back(order[k]);
     std::vector<std::pair<int, int>> pairs;
     int score_test_pair = -1;  // its index in `pairs`
+    std::map<int, double> elsewhere;  // per index in `pairs`
+    std::vector<bool> scanned;        // per index in `pairs`: the partner's start scan
     for (std::size_t k = 0; k < partners.size() && static_cast<int>(pairs.size()) < o.pair_partners; ++k)
       pairs.push_back({order[0], partners[k]});
     // And with the partner the score test at the best single's optimum asks for, when it
@@ -260,9 +270,38 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
         // Its partner was picked among N by the residual: a prior of 1/N on it, so that
         // the best of N look-alikes is not taken for evidence (s78: with it the pair's
         // false partners lose, Brier 0.342 -> 0.323, and c038's damping stays).
-        look_elsewhere = std::log(static_cast<double>(partners.size())) / o.sharpness;
+        elsewhere[score_test_pair] = std::log(static_cast<double>(partners.size())) / o.sharpness;
+      }
+      // When the best single leaves the data unexplained, a partner the test found no fall
+      // for on the model, though its linearisation promised one, may still be there: the
+      // single's values have absorbed part of it, and a step from its null cannot reach it
+      // (s78s/c010, an 18 ms latency with a store at 3.2 Hz: the store's single sat at
+      // 15.8 Hz, the test's step fell by 0, linearised 1.3e3; c020, a latency with a
+      // blockage: 0 on the model, 2.95e3 linearised). So the most promising of those, by
+      // that promise, are fitted as pairs with the partner's own start scan.
+      const double chi2_a = (a.chi2_train + a.chi2_holdout) / n_all;
+      if (o.unexplained_pairs > 0 && chi2_a > o.unexplained_chi2) {
+        std::vector<int> promising;
+        for (std::size_t i = 0; i < partners.size(); ++i)
+          if (tested[i] && !(tested[i]->chi2_decrease > 0.0) && tested[i]->linear_prediction > 0.0)
+            promising.push_back(static_cast<int>(i));
+        std::stable_sort(promising.begin(), promising.end(),
+                         [&](int x, int y) { return tested[x]->linear_prediction > tested[y]->linear_prediction; });
+        int added = 0;
+        for (int i : promising) {
+          if (added == o.unexplained_pairs) break;
+          bool in = false;
+          for (const auto& [x, y] : pairs) in = in || y == partners[i];
+          if (in) continue;
+          pairs.push_back({order[0], partners[i]});
+          elsewhere[static_cast<int>(pairs.size()) - 1] =
+              std::log(static_cast<double>(partners.size())) / o.sharpness;
+          ++added;
+        }
       }
     }
+    scanned.assign(pairs.size(), false);
+    for (const auto& [i, l] : elsewhere) scanned[i] = i != score_test_pair;
     std::vector<StatusOr<FitResult>> pf(pairs.size(), Status(StatusCode::kInternal, "not run"));
     ForEach(o.parallel_for, static_cast<int>(pairs.size()), [&](int i) {
       const FitResult& a = done[pairs[i].first];
@@ -273,6 +312,21 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
       fo.start_omega_factors = a.omega_factors;
       fo.start_correction = a.aero_correction;
       fo.start = {a.values[0], b.values[0]};
+      if (scanned[i]) {
+        // The partner scanned from its null on the nominal nuisance (factors 1, no
+        // correction), since the single's correction has absorbed part of the partner
+        // (on the benchmark's data the store's pair ended at chi2_eff 4.6 scanned from
+        // it, 2.3 from the nominal); and tried from both singles' values. Such a pair may
+        // end worse than its single, which then outranks it.
+        const EffectSpec spec = SpecFor(b.hypothesis.effects[0], model);
+        std::vector<double> null;
+        for (const ParamSpec& p : spec.params) null.push_back(p.null_value);
+        fo.extra_starts.push_back({fo.start, a.omega_factors, a.aero_correction});
+        fo.start = {a.values[0], null};
+        fo.scan_effect = 1;
+        fo.start_omega_factors = Eigen::VectorXd();
+        fo.start_correction = AeroCorrection{};
+      }
       // The score test's pair also from its step, which a local fit from these need not
       // reach (a servo at its 400 Hz null has no slope in its frequency). Not the
       // runner-up's: from a lower start its fit can end in a worse minimum (s78/c033, a
@@ -285,7 +339,8 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     });
     for (std::size_t i = 0; i < pf.size(); ++i) {
       if (pf[i].ok()) {
-        if (static_cast<int>(i) == score_test_pair) score_test_done = static_cast<int>(done.size());
+        if (const auto it = elsewhere.find(static_cast<int>(i)); it != elsewhere.end())
+          look_elsewhere[static_cast<int>(done.size())] = it->second;
         done.push_back(std::move(*pf[i]));
       } else {
         const Hypothesis h{{done[pairs[i].first].hypothesis.effects[0], done[pairs[i].second].hypothesis.effects[0]}};
@@ -310,7 +365,10 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   // was taken as none in range, 50 of the sealed s2027 cases' store fits).
   auto flutter_of_model = [&](const aeroelastic::WingModel& m) {
     StatusOr<aeroelastic::WingSystem> ws = fm.Build(m, *std::min_element(speeds.begin(), speeds.end()));
-    return ws.ok() ? Flutter(ws->system, speeds) : FlutterPoint{};
+    if (ws.ok()) return Flutter(ws->system, speeds);
+    FlutterPoint none;
+    none.error = "the model's build failed: " + ws.status().message();
+    return none;
   };
   if (o.measured_flutter && o.flutter_speed_sigma > 0.0) {
     ForEach(o.parallel_for, static_cast<int>(done.size()), [&](int i) {
@@ -319,7 +377,11 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
         flutter_of[0] = flutter_of_model(fm.nominal());
       } else {
         StatusOr<aeroelastic::WingModel> m = fm.ModelWith(done[i].hypothesis, done[i].values);
-        if (!m.ok()) return;
+        if (!m.ok()) {
+          flutter_of[i] = FlutterPoint{};
+          flutter_of[i]->error = "its model could not be written: " + m.status().message();
+          return;
+        }
         flutter_of[i] = flutter_of_model(*m);
       }
       if (flutter_of[i]->found) flutter_speed[i] = flutter_of[i]->speed_m_s;
@@ -334,7 +396,7 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   }
   std::vector<double> S(done.size());
   for (std::size_t i = 0; i < done.size(); ++i)
-    S[i] = score(done[i]) + (static_cast<int>(i) == score_test_done ? look_elsewhere : 0.0) + flutter_term[i];
+    S[i] = score(done[i]) + LookElsewhere(look_elsewhere, static_cast<int>(i)) + flutter_term[i];
   std::vector<int> rank(done.size());
   for (std::size_t i = 0; i < rank.size(); ++i) rank[i] = static_cast<int>(i);
   std::sort(rank.begin(), rank.end(), [&](int a, int b) { return S[a] < S[b]; });
@@ -402,7 +464,10 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     c.evidence.push_back("chi2_eff per point " + Fmt((f.chi2_train + f.chi2_holdout) / n_all) + " (none " +
                          Fmt(chi2_none) + "), score " + Fmt(S[i] - s_min, 3) + " above the best");
     c.evidence.push_back("held-out chi2 of the fit " + Fmt(c.held_out_chi2) + " (none " + Fmt(held_none) + ")");
-    if (o.measured_flutter && o.flutter_speed_sigma > 0.0)
+    if (flutter_of[i] && !flutter_of[i]->error.empty())
+      c.evidence.push_back("its written model has no flutter point: " + flutter_of[i]->error +
+                           " (scored as none in range)");
+    else if (o.measured_flutter && o.flutter_speed_sigma > 0.0)
       c.evidence.push_back("its written model flutters at " +
                            (std::isfinite(flutter_speed[i]) ? Fmt(flutter_speed[i]) + " m/s" : std::string("no speed in range")) +
                            " against the measured " + Fmt(o.measured_flutter->speed_m_s) + " m/s (score +" +
@@ -451,7 +516,7 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
                    [](const CandidateResult& a, const CandidateResult& b) { return a.probability > b.probability; });
   for (int i : rank)
     res.hypotheses.push_back({done[i].hypothesis.Name(), S[i], w[i], (done[i].chi2_train + done[i].chi2_holdout) / n_all,
-                              held_mean(done[i]), done[i].n_params, i == score_test_done ? look_elsewhere : 0.0,
+                              held_mean(done[i]), done[i].n_params, LookElsewhere(look_elsewhere, i),
                               flutter_term[i], flutter_speed[i]});
 
   // The selected explanation and what it resembles.
@@ -479,6 +544,14 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     }
   }
   res.updated_model = updated;
+  if (!res.written_effects.empty())
+    for (std::size_t e = 0; e < best.hypothesis.effects.size(); ++e) {
+      const EffectSpec spec = SpecFor(best.hypothesis.effects[e], model);
+      WrittenEffect w{EffectName(best.hypothesis.effects[e]), {}, best.values[e], {}};
+      for (const ParamSpec& p : spec.params) w.param_names.push_back(p.name);
+      if (e < best.intervals.size()) w.intervals = best.intervals[e];
+      res.written_parameters.push_back(std::move(w));
+    }
 
   // HOW FAR: the written model exactly (rebuilt), its FRF at the lines.
   AEROMU_ASSIGN_OR_RETURN(const aeroelastic::WingSystem after, fm.Build(updated));

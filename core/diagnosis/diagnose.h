@@ -48,6 +48,11 @@ struct DiagnosisOptions {
   /// Also pair the best single with the partner the score test at its optimum asks
   /// for (partner_score.h), when that is not among the runners-up.
   bool pair_partner_by_score = true;
+  /// When the best single leaves chi^2_eff / n above `unexplained_chi2`, also pair it with
+  /// up to this many partners whose score test fell by nothing on the model though its
+  /// linearisation promised a fall (the largest promise first), each fit with the
+  /// partner's own start scan (FitOptions::scan_effect).
+  int unexplained_pairs = 2;
   // Frozen from the development suites (virtual tunnel, seeds 77, 78 and 79, 210 cases,
   // diagnosed on the doublet lattice; never the sealed seeds 2026 and 2027), docs/diagnosis.md
   // "Calibration".
@@ -134,10 +139,22 @@ struct HypothesisSummary {
 struct FlutterPoint {
   bool found = false;
   double speed_m_s = 0.0, frequency_hz = 0.0;
+  /// Why there is no flutter point when the model or its p-k failed (empty when it was
+  /// solved, found or not): a failure is not "no flutter in range".
+  std::string error;
 };
 
 struct BeforeAfter {
   double before = 0.0, after = 0.0;
+};
+
+/// One effect of the written model with its fitted values (SpecFor order), as the
+/// written model carries them: a pair's values are its own fit's, not its singles'.
+struct WrittenEffect {
+  std::string effect;
+  std::vector<std::string> param_names;
+  std::vector<double> values;
+  std::vector<std::pair<double, double>> intervals;  ///< 95 %, per value.
 };
 
 struct DiagnosisResult {
@@ -157,6 +174,7 @@ struct DiagnosisResult {
   /// The effects the written model carries: `effects` (none for `none`), or with
   /// `unexplained` the partial fix (see DiagnosisOptions::partial_fix_share) or none.
   std::vector<std::string> written_effects;
+  std::vector<WrittenEffect> written_parameters;  ///< Per written effect.
   /// `unexplained`, and the written model carries the best fix all the same.
   bool partial_fix() const {
     return effects == std::vector<std::string>{"unexplained"} && !written_effects.empty();

@@ -287,13 +287,27 @@ class FdCost : public ceres::CostFunction {
     mutable_parameter_block_sizes()->push_back(p.layout().size());
   }
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    const int n = p_.layout().size();
+    const int n = p_.layout().size(), m = num_residuals();
     std::vector<double> x(parameters[0], parameters[0] + n);
     const bool want = jacobians && jacobians[0];
+    // Ceres's bounded trust region evaluates each step's point three times: its line
+    // search's first trial (with the gradient, for the cubic interpolation), the candidate's
+    // cost, and, the step accepted, residuals and Jacobian again. The last point's are
+    // kept, so the repeats cost nothing (the same bits: the model is deterministic).
+    if (x == last_x_ && (!want || last_has_jacobian_)) {
+      std::copy(last_r_.begin(), last_r_.end(), residuals);
+      if (want) std::copy(last_J_.begin(), last_J_.end(), jacobians[0]);
+      return true;
+    }
     // The nuisance columns analytically, with the residuals; the effect columns by
     // forward differences (a rebuild each for effects that change modes or tables).
     if (!p_.Residuals(x.data(), residuals, want ? jacobians[0] : nullptr)) return false;
-    return !want || EffectColumns(x, residuals, 0, p_.layout().n_effect, jacobians[0]);
+    if (want && !EffectColumns(x, residuals, 0, p_.layout().n_effect, jacobians[0])) return false;
+    last_x_ = std::move(x);
+    last_r_.assign(residuals, residuals + m);
+    last_has_jacobian_ = want;
+    if (want) last_J_.assign(jacobians[0], jacobians[0] + static_cast<std::size_t>(m) * n);
+    return true;
   }
   // Columns [first, first + count) of the row-major Jacobian at x by forward
   // differences inside the bounds, r0 being the residuals at x.
@@ -314,6 +328,8 @@ class FdCost : public ceres::CostFunction {
  private:
   const HypothesisProblem& p_;
   std::vector<double> lo_, hi_;
+  mutable std::vector<double> last_x_, last_r_, last_J_;  // the last point evaluated
+  mutable bool last_has_jacobian_ = false;
 };
 
 inline std::vector<double> Clamp(std::vector<double> x, const std::vector<double>& lo, const std::vector<double>& hi) {

@@ -157,6 +157,31 @@ TEST(Diagnose, EveryWrittenModelHasItsFlutterPointOnTheDefaultGrid) {
   for (const auto& h : r->hypotheses) EXPECT_TRUE(std::isfinite(h.flutter_speed_m_s)) << h.name;
 }
 
+// A p-k that fails is reported, not taken for "no flutter in range" (before, the
+// diagnosis mapped every p-k error to not found: 50 of 76 sealed store fits so).
+TEST(Diagnose, AFlutterPointThatCannotBeSolvedSaysWhy) {
+  const aeroelastic::WingModel m = Kth();
+  DiagnosisOptions o = Options();
+  o.flutter_speeds_m_s = {20.0, 10.0};  // not ascending: the p-k refuses them
+  o.mu_val_points_per_cell = 0;
+  o.candidates = {Effect::kSensorDelay};
+  o.measured_flutter = MeasuredFlutter{17.0, 3.0, "onset"};
+  auto setup = SetUpDiagnosis(m, Synthetic(m, 0.95, 29, 7), o);
+  ASSERT_TRUE(setup.ok()) << setup.status();
+  std::vector<FitResult> fits;
+  ASSERT_NO_FATAL_FAILURE(NoneAndSingles(*setup, o, &fits));
+  auto r = ConcludeDiagnosis(*setup, fits, o);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_FALSE(r->flutter_before.found);
+  EXPECT_NE(r->flutter_before.error.find("ascending"), std::string::npos) << r->flutter_before.error;
+  EXPECT_NE(r->flutter_after.error.find("ascending"), std::string::npos) << r->flutter_after.error;
+  const CandidateResult* c = FindCandidate(*r, "sensor_delay");
+  ASSERT_NE(c, nullptr);
+  bool said = false;
+  for (const std::string& e : c->evidence) said = said || e.find("has no flutter point: the p-k failed") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
 TEST(Diagnose, RecoversASensorDelayWithinItsInterval) {
   aeroelastic::WingModel truth = Kth();
   for (auto& s : truth.structure.sensors) s.delay_s = 0.012;
@@ -296,6 +321,26 @@ TEST(Diagnose, AMountedStoreEndsNoWorseThanNone) {
   EXPECT_LE(0.5 * store->chi2_train + store->prior_cost, (0.5 * none->chi2_train + none->prior_cost) * (1.0 + 1e-9));
 }
 
+// The setup, `none` and the singles of a case, once for the several conclusions a test
+// draws from them.
+struct Fitted {
+  DiagnosisSetup setup;
+  std::vector<FitResult> fits;
+};
+void FitCase(const aeroelastic::WingModel& truth, const DiagnosisOptions& o, unsigned seed, Fitted* out) {
+  auto setup = SetUpDiagnosis(Kth(), Synthetic(truth, 0.95, 29, seed), o);
+  ASSERT_TRUE(setup.ok()) << setup.status();
+  out->setup = *setup;
+  ASSERT_NO_FATAL_FAILURE(NoneAndSingles(out->setup, o, &out->fits));
+}
+
+// The latency (or its servo, its FRF twin) paired with `partner`.
+void ExpectTheLatencyWith(const DiagnosisResult& r, const std::string& partner) {
+  ASSERT_EQ(r.effects.size(), 2u);
+  EXPECT_TRUE(r.effects[0] == "sensor_delay" || r.effects[0] == "actuator") << r.effects[0];
+  EXPECT_EQ(r.effects[1], partner);
+}
+
 // The pair's partner is the one the score test at the best single's optimum asks
 // for (partner_score.h), not the singles' runner-up: with a latency and three times
 // the modal damping, the servo (the latency's twin) and the root springs rank above
@@ -307,30 +352,92 @@ TEST(Diagnose, PairsTheLatencyWithTheDampingItMasks) {
   DiagnosisOptions o = Options();
   o.candidates = {Effect::kSensorDelay, Effect::kActuator, Effect::kStructuralDamping, Effect::kRootFlexibility,
                   Effect::kWallBlockage};
-  const auto rows = Synthetic(truth, 0.95, 29, 13);
-  auto r = Diagnose(Kth(), rows, o);
+  Fitted c;
+  ASSERT_NO_FATAL_FAILURE(FitCase(truth, o, 13, &c));
+  auto r = ConcludeDiagnosis(c.setup, c.fits, o);
   ASSERT_TRUE(r.ok()) << r.status().message();
-  ASSERT_EQ(r->effects.size(), 2u);
-  EXPECT_TRUE(r->effects[0] == "sensor_delay" || r->effects[0] == "actuator") << r->effects[0];
-  EXPECT_EQ(r->effects[1], "structural_damping");
+  ASSERT_NO_FATAL_FAILURE(ExpectTheLatencyWith(*r, "structural_damping"));
   EXPECT_LT(r->held_out_chi2.after, 1.3);
   // Its partner was picked by the score test among three (five candidates less the
-  // best and its twin): a prior of 1/3 on it, ln(3)/kappa in its score.
+  // best and its twin): a prior of 1/3 on it, ln(3)/kappa in its score. The latency
+  // alone leaves these data unexplained, so the pairs for an unexplained best single
+  // (the partners whose step fell by nothing) carry it too; every other fit none.
   const std::string pair = r->effects[0] + "+structural_damping";
-  bool found = false;
-  for (const auto& h : r->hypotheses)
-    if (h.name == pair) {
-      found = true;
-      EXPECT_NEAR(h.look_elsewhere, std::log(3.0) / o.sharpness, 1e-12);
-    } else {
-      EXPECT_EQ(h.look_elsewhere, 0.0) << h.name;
+  const double ln3 = std::log(3.0) / o.sharpness;
+  auto pairs_carrying = [&](const DiagnosisResult& d) {
+    int n = 0;
+    bool found = false;
+    for (const auto& h : d.hypotheses) {
+      if (h.name == pair) {
+        found = true;
+        EXPECT_NEAR(h.look_elsewhere, ln3, 1e-12);
+      } else if (h.look_elsewhere != 0.0) {
+        EXPECT_NEAR(h.look_elsewhere, ln3, 1e-12) << h.name;
+        EXPECT_NE(h.name.find('+'), std::string::npos) << h.name;
+        ++n;
+      }
     }
-  EXPECT_TRUE(found) << pair;
+    EXPECT_TRUE(found) << pair;
+    return n;
+  };
+  EXPECT_GE(pairs_carrying(*r), 1);
+  o.unexplained_pairs = 0;
+  auto score_only = ConcludeDiagnosis(c.setup, c.fits, o);
+  ASSERT_TRUE(score_only.ok()) << score_only.status().message();
+  EXPECT_EQ(score_only->effects, r->effects);
+  EXPECT_EQ(pairs_carrying(*score_only), 0);
   o.pair_partner_by_score = false;
-  auto old = Diagnose(Kth(), rows, o);
+  auto old = ConcludeDiagnosis(c.setup, c.fits, o);
   ASSERT_TRUE(old.ok()) << old.status().message();
   // The previous rule, the singles' runner-up as the partner, misses the damping here.
   for (const std::string& e : old->effects) EXPECT_NE(e, "structural_damping");
+}
+
+// A store hidden by a large latency: the store's single, fitted beside an unexplained
+// 18 ms delay, ranks below the servo and the springs, and the score test's step from the
+// store's null finds no fall on the model, so neither pair rule fits the pair; the best
+// single leaves chi^2_eff / n above unexplained_chi2, so its pairs with the partners the
+// test promised a fall for are fitted with the partner's own scan (the development case
+// s78s/c010, where the store's single also ended far from it, at 15.8 Hz).
+TEST(Diagnose, PairsALatencyWithTheStoreItHides) {
+  aeroelastic::WingModel truth = Kth();
+  for (auto& s : truth.structure.sensors) s.delay_s = 0.018;
+  truth.structure.mounted_stores.push_back(structure::MountedStore{1.55, 0.11, 0.115, 3.2, 0.02});
+  DiagnosisOptions o = Options();
+  o.candidates = {Effect::kSensorDelay, Effect::kActuator, Effect::kMountedStore, Effect::kRootFlexibility,
+                  Effect::kWallBlockage};
+  Fitted c;
+  ASSERT_NO_FATAL_FAILURE(FitCase(truth, o, 17, &c));
+  auto r = ConcludeDiagnosis(c.setup, c.fits, o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  ASSERT_NO_FATAL_FAILURE(ExpectTheLatencyWith(*r, "mounted_store"));
+  const std::string pair = r->effects[0] + "+mounted_store";
+  auto fitted = [&](const DiagnosisResult& d) {
+    for (const auto& h : d.hypotheses)
+      if (h.name == pair) return true;
+    return false;
+  };
+  EXPECT_TRUE(fitted(*r));
+  // The pair's own values, as the written model carries them: the mount to 5 %.
+  ASSERT_EQ(r->written_parameters.size(), 2u);
+  const WrittenEffect& w = r->written_parameters[1];
+  ASSERT_EQ(w.effect, "mounted_store");
+  ASSERT_EQ(w.param_names[0], "mount_frequency_hz");
+  ASSERT_EQ(r->updated_model.structure.mounted_stores.size(), 1u);
+  EXPECT_EQ(r->updated_model.structure.mounted_stores[0].mount_frequency_hz, w.values[0]);
+  EXPECT_NEAR(w.values[0] / 3.2, 1.0, 0.05);
+  EXPECT_LT(r->held_out_chi2.after, 1.5);
+  const double v_truth = FlutterSpeed(truth, o.flutter_speeds_m_s);
+  ASSERT_TRUE(std::isfinite(v_truth));
+  ASSERT_TRUE(r->flutter_before.found && r->flutter_after.found);
+  EXPECT_GT(std::abs(r->flutter_before.speed_m_s / v_truth - 1.0), 0.05);
+  EXPECT_NEAR(r->flutter_after.speed_m_s / v_truth, 1.0, 0.015);
+  o.unexplained_pairs = 0;
+  auto old = ConcludeDiagnosis(c.setup, c.fits, o);
+  ASSERT_TRUE(old.ok()) << old.status().message();
+  // Without those pairs the pair is not fitted, and the store not named.
+  EXPECT_FALSE(fitted(*old));
+  for (const std::string& e : old->effects) EXPECT_NE(e, "mounted_store");
 }
 
 // An effect's own threshold delta_e acts on that effect alone: made prohibitive
