@@ -48,6 +48,19 @@ const std::vector<io::MeasuredFrfRow>& Data() {
   return rows;
 }
 
+// The fits on `threads` threads, as a server's workers run them.
+aero::ParallelFor ThreadPool(int threads) {
+  return [threads](int n, const std::function<void(int)>& body) {
+    std::atomic<int> next{0};
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+      pool.emplace_back([&] {
+        for (int i; (i = next++) < n;) body(i);
+      });
+    for (auto& th : pool) th.join();
+  };
+}
+
 void BM_Diagnose(benchmark::State& state) {
   const aeroelastic::WingModel m = Kth();
   diagnosis::DiagnosisOptions o;
@@ -56,15 +69,7 @@ void BM_Diagnose(benchmark::State& state) {
   o.forward.hann_window = false;
   const int threads = static_cast<int>(state.range(0));
   if (threads > 1)
-    o.parallel_for = [threads](int n, const std::function<void(int)>& body) {
-      std::atomic<int> next{0};
-      std::vector<std::thread> pool;
-      for (int t = 0; t < threads; ++t)
-        pool.emplace_back([&] {
-          for (int i; (i = next++) < n;) body(i);
-        });
-      for (auto& th : pool) th.join();
-    };
+    o.parallel_for = ThreadPool(threads);
   for (auto _ : state) {
     auto r = diagnosis::Diagnose(m, Data(), o);
     if (!r.ok() || r->effects.empty() || r->effects[0] != "sensor_delay") state.SkipWithError("wrong diagnosis");
@@ -111,6 +116,35 @@ void BM_DiagnoseCandidate(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DiagnoseCandidate)->DenseRange(0, static_cast<int>(diagnosis::AllEffects().size()) - 1)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
+
+// The conclusion alone (the client's part of a split job): the pairs, the score tests,
+// the before/after flutter points, alpha_required and mu_val per group. Args: threads,
+// DiagnosisOptions::unexplained_pairs.
+void BM_DiagnoseConclusion(benchmark::State& state) {
+  diagnosis::DiagnosisOptions o = StageOptions();
+  static const auto setup = diagnosis::SetUpDiagnosis(Kth(), Data(), o);
+  if (!setup.ok()) return state.SkipWithError(setup.status().message().c_str());
+  static const auto fits = [&o] {
+    std::vector<diagnosis::FitResult> f;
+    auto none = diagnosis::FitNone(*setup, o);
+    if (!none.ok()) return f;
+    diagnosis::SingleFits singles = diagnosis::FitSingles(*setup, *none, o, 0, o.candidates.size());
+    f.push_back(*none);
+    f.insert(f.end(), singles.fits.begin(), singles.fits.end());
+    return f;
+  }();
+  if (fits.size() != o.candidates.size() + 1) return state.SkipWithError("a fit failed");
+  const int threads = static_cast<int>(state.range(0));
+  if (threads > 1)
+    o.parallel_for = ThreadPool(threads);
+  o.unexplained_pairs = static_cast<int>(state.range(1));
+  for (auto _ : state) {
+    auto r = diagnosis::ConcludeDiagnosis(*setup, fits, o);
+    if (!r.ok() || r->effects.empty() || r->effects[0] != "sensor_delay") return state.SkipWithError("wrong diagnosis");
+    state.counters["hypotheses"] = static_cast<double>(r->hypotheses.size());
+  }
+}
+BENCHMARK(BM_DiagnoseConclusion)->Args({1, 0})->Args({1, 1})->Args({1, 2})->Args({2, 2})->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
 
 // ---- the diagnose job: embedded, and split over 2 servers ----------------------
 
