@@ -143,7 +143,9 @@ json FlutterPointJson(const diagnosis::FlutterPoint& p) {
   return {{"found", p.found}, {"speed_m_s", X(p.speed_m_s)}, {"frequency_hz", X(p.frequency_hz)}, {"error", p.error}};
 }
 diagnosis::FlutterPoint GetFlutterPoint(const json& j, const std::string& w) {
-  return {B(j, "found", w), D(j, "speed_m_s", w), D(j, "frequency_hz", w), S(j, "error", w)};
+  // An older server's document has no error.
+  return {B(j, "found", w), D(j, "speed_m_s", w), D(j, "frequency_hz", w),
+          j.contains("error") ? S(j, "error", w) : std::string()};
 }
 
 // ---- the result's detail ---------------------------------------------------------

@@ -89,6 +89,28 @@ TEST(DiagnoseJob, WholeJobIsTheDirectDiagnosisByteForByte) {
     EXPECT_EQ(back->candidates[i].param_names, Direct().candidates[i].param_names);  // SpecFor order, not sorted
 }
 
+// A result document of an older server (no written parameters, no flutter errors in its
+// detail) still reads; what it lacks stays empty.
+TEST(DiagnoseJob, AnOlderServersDetailStillReads) {
+  const JobRequest req = testing::SmallDiagnosisRequest();
+  StatusOr<json> doc = RunJobDocument(req, nullptr);
+  ASSERT_TRUE(doc.ok()) << doc.status();
+  json old = json::parse(doc->dump());
+  json& detail = old[kDiagnosisDetailKey];
+  ASSERT_TRUE(detail.contains("written_parameters"));
+  EXPECT_FALSE(detail["written_parameters"].empty());  // the latency's, written
+  detail.erase("written_parameters");
+  for (const char* k : {"flutter_before", "flutter_after"}) {
+    ASSERT_TRUE(detail[k].contains("error")) << k;
+    detail[k].erase("error");
+  }
+  StatusOr<diagnosis::DiagnosisResult> back = DiagnosisResultOf(req, old);
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_TRUE(back->written_parameters.empty());
+  EXPECT_TRUE(back->flutter_before.error.empty());
+  EXPECT_EQ(io::WriteModel(back->updated_model), io::WriteModel(Direct().updated_model));
+}
+
 TEST(DiagnoseJob, OnTheExecutorsWorkersIsTheDirectDiagnosis) {
   ExecutorOptions eo;
   eo.threads = 2;
