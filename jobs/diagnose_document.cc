@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <utility>
 
 #include "core/io/model_file.h"
@@ -130,6 +131,15 @@ std::vector<std::pair<double, double>> GetPairs(const json& a, const std::string
     out.emplace_back(GetX(a[i][0], w), GetX(a[i][1], w));
   }
   return out;
+}
+
+// An effect's fitted values as the detail carries them (a candidate's, a written effect's).
+void GetFittedValues(const json& c, const std::string& where, std::vector<std::string>* names,
+                     std::vector<double>* values, std::vector<std::pair<double, double>>* intervals) {
+  *names = GetStrings(c, "param_names", where);
+  *values = GetDoubles(c, "values", where);
+  *intervals = GetPairs(At(c, "intervals", where), where + ".intervals");
+  if (values->size() != names->size()) throw Bad{where + ".values: one per parameter name"};
 }
 
 json BeforeAfterJson(const diagnosis::BeforeAfter& b) { return {X(b.before), X(b.after)}; }
@@ -298,10 +308,7 @@ DiagnosisResult ReadDetail(const json& d, diagnosis::DataSet data) {
     diagnosis::CandidateResult x;
     x.effect = S(c, "effect", cw);
     x.probability = D(c, "probability", cw);
-    x.param_names = GetStrings(c, "param_names", cw);
-    x.values = GetDoubles(c, "values", cw);
-    x.intervals = GetPairs(At(c, "intervals", cw), cw + ".intervals");
-    if (x.values.size() != x.param_names.size()) throw Bad{cw + ".values: one per parameter name"};
+    GetFittedValues(c, cw, &x.param_names, &x.values, &x.intervals);
     x.held_out_chi2 = D(c, "held_out_chi2", cw);
     x.fit_chi2_eff = D(c, "fit_chi2_eff", cw);
     x.score = D(c, "score", cw);
@@ -328,9 +335,8 @@ DiagnosisResult ReadDetail(const json& d, diagnosis::DataSet data) {
     const json& wp = A(d, "written_parameters", w);
     for (std::size_t i = 0; i < wp.size(); ++i) {
       const std::string ew = Item(w, "written_parameters", i);
-      diagnosis::WrittenEffect e{S(wp[i], "effect", ew), GetStrings(wp[i], "param_names", ew),
-                                 GetDoubles(wp[i], "values", ew), GetPairs(At(wp[i], "intervals", ew), ew + ".intervals")};
-      if (e.values.size() != e.param_names.size()) throw Bad{ew + ".values: one per parameter name"};
+      diagnosis::WrittenEffect e{S(wp[i], "effect", ew), {}, {}, {}};
+      GetFittedValues(wp[i], ew, &e.param_names, &e.values, &e.intervals);
       r.written_parameters.push_back(std::move(e));
     }
   }
@@ -372,6 +378,17 @@ auto Reading(const char* what, F&& read) -> StatusOr<decltype(read())> {
   } catch (const json::exception& e) {
     return InvalidArgument(std::string(what) + ": " + e.what());
   }
+}
+
+// {name: value} and {name: [lo, hi]}, as the printed JSON gives an effect's fitted values.
+std::pair<json, json> ParamsAndIntervals(const std::vector<std::string>& names, const std::vector<double>& values,
+                                         const std::vector<std::pair<double, double>>& intervals) {
+  json params = json::object(), iv = json::object();
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    params[names[k]] = values[k];
+    if (k < intervals.size()) iv[names[k]] = {intervals[k].first, intervals[k].second};
+  }
+  return {params, iv};
 }
 
 }  // namespace
@@ -419,11 +436,7 @@ json DiagnosisJson(const diagnosis::DiagnosisResult& r) {
                   {"phase_deg_rms", s.phase_deg_rms}}}};
   json cand = json::array();
   for (const auto& c : r.candidates) {
-    json params = json::object(), iv = json::object();
-    for (std::size_t k = 0; k < c.param_names.size(); ++k) {
-      params[c.param_names[k]] = c.values[k];
-      if (k < c.intervals.size()) iv[c.param_names[k]] = {c.intervals[k].first, c.intervals[k].second};
-    }
+    const auto [params, iv] = ParamsAndIntervals(c.param_names, c.values, c.intervals);
     cand.push_back({{"effect", c.effect}, {"probability", c.probability}, {"params", params}, {"intervals", iv},
                     {"held_out_chi2", Num(c.held_out_chi2)}, {"fit_chi2_eff", Num(c.fit_chi2_eff)},
                     {"score", Num(c.score)}, {"converged", c.converged}, {"evidence", c.evidence}});
@@ -444,15 +457,8 @@ json DiagnosisJson(const diagnosis::DiagnosisResult& r) {
                     {"written_effects", r.written_effects}};
   // The written effects' values from the selected fit (a pair's own), as candidates' are.
   json wparams = json::object(), wintervals = json::object();
-  for (const auto& e : r.written_parameters) {
-    json p = json::object(), iv = json::object();
-    for (std::size_t k = 0; k < e.param_names.size(); ++k) {
-      p[e.param_names[k]] = e.values[k];
-      if (k < e.intervals.size()) iv[e.param_names[k]] = {e.intervals[k].first, e.intervals[k].second};
-    }
-    wparams[e.effect] = std::move(p);
-    wintervals[e.effect] = std::move(iv);
-  }
+  for (const auto& e : r.written_parameters)
+    std::tie(wparams[e.effect], wintervals[e.effect]) = ParamsAndIntervals(e.param_names, e.values, e.intervals);
   j["diagnosis"]["params"] = std::move(wparams);
   j["diagnosis"]["intervals"] = std::move(wintervals);
   j["failed_fits"] = FailedFitsJson(r.failed_fits);

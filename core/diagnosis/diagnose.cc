@@ -234,8 +234,12 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
         partners.push_back(order[k]);
     std::vector<std::pair<int, int>> pairs;
     int score_test_pair = -1;  // its index in `pairs`
-    std::map<int, double> elsewhere;  // per index in `pairs`
-    std::vector<bool> scanned;        // per index in `pairs`: the partner's start scan
+    std::map<int, double> elsewhere;  // per index in `pairs`: picked by the residual
+    auto paired = [&](int partner) {
+      for (const auto& [x, y] : pairs)
+        if (y == partner) return true;
+      return false;
+    };
     for (std::size_t k = 0; k < partners.size() && static_cast<int>(pairs.size()) < o.pair_partners; ++k)
       pairs.push_back({order[0], partners[k]});
     // And with the partner the score test at the best single's optimum asks for, when it
@@ -262,15 +266,14 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
       score_test_base = EffectName(a.hypothesis.effects[0]);
       const auto best = std::min_element(predicted.begin(), predicted.end());
       const int pick = partners[best - predicted.begin()];
-      bool listed = false;
-      for (const auto& [x, y] : pairs) listed = listed || y == pick;
-      if (std::isfinite(*best) && !listed) {
+      // A partner picked among N by the residual: a prior of 1/N on it, so that the best of
+      // N look-alikes is not taken for evidence (s78: with it the pair's false partners
+      // lose, Brier 0.342 -> 0.323, and c038's damping stays).
+      const double picked_among_n = std::log(static_cast<double>(partners.size())) / o.sharpness;
+      if (std::isfinite(*best) && !paired(pick)) {
         pairs.push_back({order[0], pick});
         score_test_pair = static_cast<int>(pairs.size()) - 1;
-        // Its partner was picked among N by the residual: a prior of 1/N on it, so that
-        // the best of N look-alikes is not taken for evidence (s78: with it the pair's
-        // false partners lose, Brier 0.342 -> 0.323, and c038's damping stays).
-        elsewhere[score_test_pair] = std::log(static_cast<double>(partners.size())) / o.sharpness;
+        elsewhere[score_test_pair] = picked_among_n;
       }
       // When the best single leaves the data unexplained, a partner the test found no fall
       // for on the model, though its linearisation promised one, may still be there: the
@@ -290,18 +293,13 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
         int added = 0;
         for (int i : promising) {
           if (added == o.unexplained_pairs) break;
-          bool in = false;
-          for (const auto& [x, y] : pairs) in = in || y == partners[i];
-          if (in) continue;
+          if (paired(partners[i])) continue;
           pairs.push_back({order[0], partners[i]});
-          elsewhere[static_cast<int>(pairs.size()) - 1] =
-              std::log(static_cast<double>(partners.size())) / o.sharpness;
+          elsewhere[static_cast<int>(pairs.size()) - 1] = picked_among_n;
           ++added;
         }
       }
     }
-    scanned.assign(pairs.size(), false);
-    for (const auto& [i, l] : elsewhere) scanned[i] = i != score_test_pair;
     std::vector<StatusOr<FitResult>> pf(pairs.size(), Status(StatusCode::kInternal, "not run"));
     ForEach(o.parallel_for, static_cast<int>(pairs.size()), [&](int i) {
       const FitResult& a = done[pairs[i].first];
@@ -312,7 +310,8 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
       fo.start_omega_factors = a.omega_factors;
       fo.start_correction = a.aero_correction;
       fo.start = {a.values[0], b.values[0]};
-      if (scanned[i]) {
+      // The pairs for an unexplained best single: picked by the residual, not by the test's step.
+      if (i != score_test_pair && elsewhere.count(i)) {
         // The partner scanned from its null on the nominal nuisance (factors 1, no
         // correction), since the single's correction has absorbed part of the partner
         // (on the benchmark's data the store's pair ended at chi2_eff 4.6 scanned from
