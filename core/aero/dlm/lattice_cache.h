@@ -50,7 +50,7 @@ class LatticeCache {
                                                       const std::function<Eigen::MatrixXd()>& steady);
 
   /// A matrix of the lattice at nu that `make` computes on a miss (DlmWing's DOF-basis
-  /// forces K(nu); `key` names the lattice and whatever else K depends on).
+  /// forces K(nu) and flap pressures; `key` names the lattice and whatever else it depends on).
   std::shared_ptr<const Eigen::MatrixXcd> DofForces(const std::vector<double>& key, double nu,
                                                     const std::function<Eigen::MatrixXcd()>& make);
 
