@@ -5,7 +5,9 @@
 // DOFs), with an end plate (the plate boxes follow the tip slope) and with a lagged
 // flap effectiveness (the flap column is solved as before), and with a mounted
 // store (its DOF carries no load; one more mode). A second wing of other
-// masses on the same lattice is served the first one's K and still agrees.
+// masses on the same lattice is served the first one's K and still agrees; a
+// flap of another effectiveness on that lattice is not served the first flap's
+// cached pressures.
 #include <gtest/gtest.h>
 
 #include "core/aero/dlm/dlm_forces.h"
@@ -58,6 +60,14 @@ TEST(DofBasis, AnotherMassOnTheSameLatticeReusesKAndStillAgrees) {
   EXPECT_LT(Mismatch(w, 0.0, 0.8), 1e-11);
   for (auto& s : w.stations) s.mass *= 1.3;  // other modes, the same lattice and mesh
   EXPECT_LT(Mismatch(w, 0.0, 0.8), 1e-11);
+}
+
+TEST(DofBasis, AFlapOfOtherEffectivenessIsNotServedTheFirstFlapsPressures) {
+  structure::WingStructure w = FlappedRectangle();
+  EXPECT_LT(Mismatch(w, 0.0, 0.6), 1e-11);  // caches the full flap's pressures at this k
+  w.flap->effectiveness = 0.6;
+  w.flap->effectiveness_lag = 0.8;
+  EXPECT_LT(Mismatch(w, 0.0, 0.6), 1e-11);
 }
 
 }  // namespace
