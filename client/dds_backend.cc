@@ -7,6 +7,7 @@
 // jobs::MergeResultDocuments, the server that computed each is its ChunkReport.
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <map>
 #include <optional>
 #include <set>
@@ -46,6 +47,42 @@ struct Chunk {
   nlohmann::json doc;  // the server's result, parsed once
 };
 
+// A split sweep's merged document, handed from the DDS thread to its concluder,
+// which prepared the conclusion meanwhile; closed without one when the sweep ends
+// otherwise (failed, cancelled, client destroyed).
+struct Handoff {
+  std::mutex mu;
+  std::condition_variable_any cv;
+  bool closed = false;                // Guarded by mu.
+  std::optional<nlohmann::json> doc;  // Guarded by mu.
+  void Close(std::optional<nlohmann::json> merged) {
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      if (closed) return;
+      closed = true;
+      doc = std::move(merged);
+    }
+    cv.notify_all();
+  }
+  /// The document, or none if the sweep ended otherwise or `stop` was requested.
+  std::optional<nlohmann::json> Wait(std::stop_token stop) {
+    std::unique_lock<std::mutex> lock(mu);
+    if (!cv.wait(lock, stop, [this] { return closed; })) return std::nullopt;
+    return std::move(doc);
+  }
+};
+
+// Owns a sweep's end of its Handoff: a sweep erased without a document closes it.
+struct ConclusionFeed {
+  std::shared_ptr<Handoff> handoff;
+  ConclusionFeed() = default;
+  ConclusionFeed(ConclusionFeed&&) = default;
+  ConclusionFeed& operator=(ConclusionFeed&&) = delete;
+  ~ConclusionFeed() {
+    if (handoff) handoff->Close(std::nullopt);
+  }
+};
+
 struct Sweep {
   std::shared_ptr<SweepState> state;
   jobs::JobRequest request;
@@ -56,6 +93,7 @@ struct Sweep {
   uint32_t done_count = 0;
   std::set<std::string> lost;  // servers that held a chunk and lost liveliness
   std::optional<Clock::time_point> no_server_since;  // sent, and no usable server since then
+  ConclusionFeed conclusion;  // split into chunks, of a kind with a conclusion
 };
 
 struct Incoming {
@@ -306,8 +344,8 @@ class DdsBackend final : public Backend {
       StatusOr<nlohmann::json> merged = jobs::MergeResultDocuments(sweep.request.kind, std::move(parts));
       Retire(sweep);
       const wire::JobRequestValue last = std::move(c.request);
-      if (merged.ok() && jobs::HasConclusion(sweep.request.kind))
-        Conclude(sweep.state, std::move(sweep.request), std::move(merged).value());
+      if (merged.ok() && sweep.conclusion.handoff)
+        sweep.conclusion.handoff->Close(std::move(merged).value());  // its concluder finishes the job
       else if (merged.ok()) sweep.state->Finish(Status::Ok(), std::move(merged).value());
       else sweep.state->Finish(merged.status(), nlohmann::json());
       const uint64_t id = sweep.state->sweep_id;
@@ -319,17 +357,25 @@ class DdsBackend final : public Backend {
   }
 
   // The kind's work after the merge (diagnose: the pair fits, the ranking) on
-  // its own thread, not this DDS thread: seconds of computation. The client's
-  // destructor stops (between stages) and joins it.
-  void Conclude(std::shared_ptr<SweepState> state, jobs::JobRequest request, nlohmann::json merged) {
+  // its own thread, not this DDS thread: seconds of computation. Started when the
+  // sweep is split, it prepares the conclusion (diagnose: the model and the data
+  // set up) while the servers compute the chunks, then waits for their merged
+  // document. A server that concluded a whole job needs none (one chunk). The
+  // client's destructor stops (between stages) and joins it.
+  void StartConcluder(Sweep& sweep) {
     std::erase_if(concluders_, [](const Concluder& c) { return c.done->load(); });
+    auto handoff = std::make_shared<Handoff>();
+    sweep.conclusion.handoff = handoff;
     auto done = std::make_shared<std::atomic<bool>>(false);
     concluders_.push_back(Concluder{
-        done, std::jthread([state = std::move(state), request = std::move(request), doc = std::move(merged),
-                            done](std::stop_token stop) mutable {
-          const Status s = jobs::ConcludeMerged(request, &doc, stop);
-          if (s.ok()) state->Finish(Status::Ok(), std::move(doc));
-          else state->Finish(s, nlohmann::json());
+        done, std::jthread([state = sweep.state, request = sweep.request, handoff, done](std::stop_token stop) {
+          const StatusOr<std::unique_ptr<const jobs::Conclusion>> c = jobs::PrepareConclusion(request, stop);
+          std::optional<nlohmann::json> doc = handoff->Wait(stop);
+          if (doc) {  // else the sweep ended without it, and said why
+            const Status s = !c.ok() ? c.status() : *c ? jobs::Conclude(**c, &*doc, stop) : Status::Ok();
+            if (s.ok()) state->Finish(Status::Ok(), std::move(*doc));
+            else state->Finish(s, nlohmann::json());
+          }
           *done = true;
         })});
   }
@@ -494,6 +540,7 @@ class DdsBackend final : public Backend {
         std::lock_guard<std::mutex> lock(sweep.state->mu);
         sweep.state->chunks = reports;
       }
+      if (parts.size() > 1 && jobs::HasConclusion(sweep.request.kind)) StartConcluder(sweep);
       PublishProgress(sweep);
     }
     // Failover: chunks whose server lost liveliness (or left) are unassigned.

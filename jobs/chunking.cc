@@ -102,7 +102,7 @@ StatusOr<json> MergeResultDocuments(JobKind kind, std::vector<json> chunks) {
 
 bool HasConclusion(JobKind kind) {
   const StatusOr<const JobKindSpec*> spec = FindKind(kind);
-  return spec.ok() && (*spec)->conclude != nullptr;
+  return spec.ok() && (*spec)->prepare_conclusion != nullptr;
 }
 
 int AutoChunksPerServer(JobKind kind, int usual) {
@@ -110,16 +110,34 @@ int AutoChunksPerServer(JobKind kind, int usual) {
   return spec.ok() && (*spec)->one_chunk_per_server ? 1 : usual;
 }
 
-Status ConcludeMerged(const JobRequest& request, json* merged, std::stop_token stop) {
-  const StatusOr<const JobKindSpec*> spec = FindKind(request.kind);
-  if (!spec.ok() || (*spec)->conclude == nullptr) return Status::Ok();
+namespace {
+
+template <typename F>
+auto Guarded(F&& f) -> decltype(f()) {
   try {
-    return (*spec)->conclude(request, *merged, std::move(stop));
+    return f();
   } catch (const std::exception& e) {
     return Internal(std::string("unexpected exception: ") + e.what());
   } catch (...) {
     return Internal("unexpected non-standard exception");
   }
+}
+
+}  // namespace
+
+StatusOr<std::unique_ptr<const Conclusion>> PrepareConclusion(const JobRequest& request, std::stop_token stop) {
+  const StatusOr<const JobKindSpec*> spec = FindKind(request.kind);
+  if (!spec.ok() || (*spec)->prepare_conclusion == nullptr) return std::unique_ptr<const Conclusion>();
+  return Guarded([&] { return (*spec)->prepare_conclusion(request, stop); });
+}
+
+Status Conclude(const Conclusion& conclusion, json* merged, std::stop_token stop) {
+  return Guarded([&] { return conclusion.Conclude(*merged, stop); });
+}
+
+Status ConcludeMerged(const JobRequest& request, json* merged, std::stop_token stop) {
+  AEROMU_ASSIGN_OR_RETURN(const std::unique_ptr<const Conclusion> c, PrepareConclusion(request, stop));
+  return c ? Conclude(*c, merged, std::move(stop)) : Status::Ok();
 }
 
 StatusOr<std::string> MergeResults(JobKind kind, const std::vector<std::string>& chunk_json) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <stop_token>
 #include <string>
 #include <utility>
@@ -15,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "jobs/job.h"
+#include "jobs/job_kind.h"
 
 namespace aeromu::jobs {
 
@@ -47,10 +49,18 @@ std::vector<std::vector<std::size_t>> CostBalancedChunks(const std::vector<doubl
 /// the whole job's bits).
 StatusOr<nlohmann::json> MergeResultDocuments(JobKind kind, std::vector<nlohmann::json> chunks);
 
-/// The kind's work after the merge (JobKindSpec::conclude) on the merged
-/// document of `request`'s chunks, for a client that ran them on servers; a
-/// no-op for kinds without it and for a document already concluded. Never
-/// throws (kInternal). Slow for diagnose (pair fits): not on a DDS thread.
+/// The kind's Conclusion of `request` (JobKindSpec::prepare_conclusion), for a client
+/// that runs its chunks on servers and may prepare it while they do; null for a kind
+/// without one. Never throws (kInternal). Slow for diagnose (the model and the data
+/// set up): not on a DDS thread.
+StatusOr<std::unique_ptr<const Conclusion>> PrepareConclusion(const JobRequest& request, std::stop_token stop = {});
+
+/// Conclusion::Conclude guarded: never throws (kInternal).
+Status Conclude(const Conclusion& conclusion, nlohmann::json* merged, std::stop_token stop = {});
+
+/// PrepareConclusion and Conclude on the merged document of `request`'s chunks; a
+/// no-op for kinds without a conclusion and for a document already concluded.
+/// Slow for diagnose (pair fits): not on a DDS thread.
 Status ConcludeMerged(const JobRequest& request, nlohmann::json* merged, std::stop_token stop = {});
 
 /// True if the kind has work after the merge (diagnose).

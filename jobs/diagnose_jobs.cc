@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -226,7 +227,9 @@ class DiagnoseJob final : public PreparedJob {
 
 StatusOr<std::unique_ptr<const PreparedJob>> PrepareDiagnose(const JobRequest& r, aero::AeroTableCache*) {
   AEROMU_RETURN_IF_ERROR(CheckDiagnose(r));
-  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisOptions o, DiagnosisOptionsFor(r));
+  AEROMU_ASSIGN_OR_RETURN(diagnosis::DiagnosisOptions o, DiagnosisOptionsFor(r));
+  // A chunk fits candidates only: no WHERE, no nominal table (its client concludes).
+  o.forward.nominal_table = !r.diagnosis.fits_only;
   AEROMU_ASSIGN_OR_RETURN(diagnosis::DiagnosisSetup setup, SetUp(r, o));
   AEROMU_ASSIGN_OR_RETURN(diagnosis::FitResult none, diagnosis::FitNone(setup, o));
   return std::unique_ptr<const PreparedJob>(
@@ -274,14 +277,31 @@ Status MergeDiagnose(json& merged, json& part, std::size_t) {
   return AppendPoints(merged["fits"], part["fits"]);
 }
 
-Status ConcludeDiagnose(const JobRequest& r, json& merged, std::stop_token stop) {
-  if (r.diagnosis.fits_only || !merged.contains("fits")) return Status::Ok();  // a chunk, or concluded on a server
+// A client's conclusion of the servers' fits: the setup (model, data, forward model)
+// prepared from the request while they fit, then ConcludeFits.
+class DiagnoseConclusion final : public Conclusion {
+ public:
+  DiagnoseConclusion() = default;  // a chunk's request: nothing to conclude
+  DiagnoseConclusion(diagnosis::DiagnosisSetup setup, diagnosis::DiagnosisOptions o)
+      : setup_(std::move(setup)), o_(std::move(o)) {}
+  Status Conclude(json& merged, std::stop_token stop) const override {
+    if (!setup_ || !merged.contains("fits")) return Status::Ok();  // a chunk, or concluded on a server
+    if (stop.stop_requested()) return Cancelled("cancelled before the conclusion");
+    return ConcludeFits(*setup_, o_, merged);
+  }
+
+ private:
+  const std::optional<diagnosis::DiagnosisSetup> setup_;
+  const diagnosis::DiagnosisOptions o_;
+};
+
+StatusOr<std::unique_ptr<const Conclusion>> PrepareDiagnoseConclusion(const JobRequest& r, std::stop_token stop) {
+  if (r.diagnosis.fits_only) return std::unique_ptr<const Conclusion>(new DiagnoseConclusion());
   AEROMU_RETURN_IF_ERROR(CheckDiagnose(r));
-  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisOptions o, DiagnosisOptionsFor(r));
+  AEROMU_ASSIGN_OR_RETURN(diagnosis::DiagnosisOptions o, DiagnosisOptionsFor(r));
   if (stop.stop_requested()) return Cancelled("cancelled before the conclusion");
-  AEROMU_ASSIGN_OR_RETURN(const diagnosis::DiagnosisSetup setup, SetUp(r, o));
-  if (stop.stop_requested()) return Cancelled("cancelled before the conclusion");
-  return ConcludeFits(setup, o, merged);
+  AEROMU_ASSIGN_OR_RETURN(diagnosis::DiagnosisSetup setup, SetUp(r, o));
+  return std::unique_ptr<const Conclusion>(new DiagnoseConclusion(std::move(setup), std::move(o)));
 }
 
 }  // namespace
@@ -329,7 +349,7 @@ json PrintedDiagnosis(json doc) {
 
 namespace kinds {
 extern const JobKindSpec kDiagnose{JobKind::kDiagnose, CheckDiagnose,    PrepareDiagnose, DiagnosePoints,
-                                   SplitDiagnose,      MergeDiagnose,    ConcludeDiagnose,
+                                   SplitDiagnose,      MergeDiagnose,    PrepareDiagnoseConclusion,
                                    /*one_chunk_per_server=*/true};
 }  // namespace kinds
 

@@ -3,7 +3,8 @@
 // diagnosis up (data set, forward model, WHERE) and fits `none`; a range of
 // points fits those candidates; the merged fits are concluded once (pair
 // fits, ranking, written model, before/after) on the executor, or by a client
-// that spread the candidates over servers (ConcludeMerged). Every chunk's
+// that spread the candidates over servers (PrepareConclusion: it sets up its own
+// diagnosis while they fit). Every chunk's
 // preparation is the same deterministic computation, so every split gives the
 // bits of diagnosis::Diagnose. Documents: jobs/diagnose_document.h.
 #pragma once

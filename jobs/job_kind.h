@@ -18,6 +18,17 @@
 
 namespace aeromu::jobs {
 
+/// A kind's work after the merge of chunks run elsewhere, prepared from the request
+/// alone (JobKindSpec::prepare_conclusion), so that a client can prepare it while its
+/// servers compute the chunks.
+class Conclusion {
+ public:
+  virtual ~Conclusion() = default;
+  /// PreparedJob::Conclude on `merged`, the chunks' merged document; one already
+  /// concluded is left as it is. Polls `stop` between stages (kCancelled). Thread-safe.
+  virtual Status Conclude(nlohmann::json& merged, std::stop_token stop) const = 0;
+};
+
 /// A request made ready to run: immutable, shared by the threads that compute
 /// its points.
 class PreparedJob {
@@ -65,10 +76,11 @@ struct JobKindSpec {
   /// Splittable kinds: appends the points of `part`, a later chunk's document,
   /// to `merged`; `offset` = points of the chunks before it.
   Status (*merge)(nlohmann::json& merged, nlohmann::json& part, std::size_t offset) = nullptr;
-  /// Kinds with work after the merge: PreparedJob::Conclude for a client that
-  /// merged the documents of chunks run elsewhere (it prepares what it needs
-  /// itself). A document that is already concluded is left as it is.
-  Status (*conclude)(const JobRequest& request, nlohmann::json& merged, std::stop_token stop) = nullptr;
+  /// Kinds with work after the merge: the Conclusion of `request` for a client that
+  /// merges the documents of chunks run elsewhere (it prepares what it needs itself,
+  /// from the request alone, before or while the chunks run).
+  StatusOr<std::unique_ptr<const Conclusion>> (*prepare_conclusion)(const JobRequest& request,
+                                                                    std::stop_token stop) = nullptr;
   /// A client that splits automatically gives each server one chunk, not
   /// several: every chunk repeats a costly preparation (diagnose: the `none` fit).
   bool one_chunk_per_server = false;

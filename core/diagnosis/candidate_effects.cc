@@ -156,14 +156,14 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
 
 double RelativeFitCost(Effect e) {
   switch (e) {
-    case Effect::kEndPlates: return 2.6;
+    case Effect::kEndPlates: return 3.7;
     case Effect::kAddedMass: return 1.1;
     case Effect::kRootFlexibility: return 1.0;
-    case Effect::kFlapEffectiveness: return 0.57;
-    case Effect::kStructuralDamping: return 0.65;
-    case Effect::kWallBlockage: return 0.34;
-    case Effect::kActuator: return 0.29;
-    case Effect::kSensorDelay: return 0.22;
+    case Effect::kFlapEffectiveness: return 0.44;
+    case Effect::kStructuralDamping: return 0.90;
+    case Effect::kWallBlockage: return 0.44;
+    case Effect::kActuator: return 0.32;
+    case Effect::kSensorDelay: return 0.21;
     case Effect::kMountedStore: return 2.0;
   }
   return 1.0;

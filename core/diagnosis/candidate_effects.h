@@ -61,7 +61,7 @@ struct EffectSpec {
 /// springs with the root's EI/L and GJ/L; the damping has one value per mode).
 EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model);
 
-/// The CPU time of the effect's single fit relative to the `none` fit's setup, as
+/// The CPU time of the effect's single fit relative to the root springs' fit, as
 /// measured on the benchmark's data set (BM_DiagnoseCandidate, docs/benchmarks.md):
 /// what the candidates' scheduling balances. A plate changes the lattice's geometry
 /// at every evaluation; mass and springs re-solve the modes.

@@ -137,8 +137,9 @@ StatusOr<DiagnosisSetup> SetUpDiagnosis(const aeroelastic::WingModel& model,
   s.forward = std::make_shared<const ForwardModel>(std::move(fm));
   s.model_name = model.name;
   s.theory = aero::TheoryName(o.forward.theory ? *o.forward.theory : model.aero.theory);
+  s.b_ref = s.forward->fit_nominal_system().b_ref;
+  if (!s.forward->has_nominal_system()) return s;  // for candidate fits only
   const aeroelastic::AeroelasticSystem& nominal = s.forward->nominal_system().system;
-  s.b_ref = nominal.b_ref;
 
   // WHERE: the nominal model as the H1 estimate sees it.
   const std::vector<bool> all(d.num_speeds(), true);
@@ -196,6 +197,8 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
                                             const DiagnosisOptions& o, std::vector<FailedFit> failed) {
   if (done.empty() || !done[0].hypothesis.effects.empty())
     return InvalidArgument("ConcludeDiagnosis: the fits must start with `none`");
+  if (!s.forward->has_nominal_system())
+    return FailedPrecondition("ConcludeDiagnosis: the setup is for candidate fits only (forward.nominal_table = false)");
   const aeroelastic::WingModel& model = s.model;
   const ForwardModel& fm = *s.forward;
   DiagnosisResult res;

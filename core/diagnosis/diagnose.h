@@ -204,6 +204,7 @@ struct DiagnosisSetup {
   std::shared_ptr<const ForwardModel> forward;
   std::string model_name, theory;
   double b_ref = 1.0;  ///< Semichord of k = omega b / u [m].
+  /// WHERE, empty in a setup for candidate fits only (ForwardOptions::nominal_table false):
   std::vector<std::complex<double>> windowed;  ///< The nominal model as the H1 estimate sees it, per point.
   std::vector<Cell> cells;
   std::vector<PoleComparison> poles;

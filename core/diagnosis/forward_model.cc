@@ -7,6 +7,7 @@
 #include "core/aeroelastic/frequency_response.h"
 #include "core/aero/aero_table.h"
 #include "core/aero/lifting_line_operator_cache.h"
+#include "core/aero/strip_theory.h"
 #include "core/aeroelastic/tunnel_blockage.h"
 
 namespace aeromu::diagnosis {
@@ -72,10 +73,14 @@ StatusOr<ForwardModel> ForwardModel::Create(const aeroelastic::WingModel& nomina
   fm.build_options_.theory = options.theory;
   fm.build_options_.min_speed_m_s = data.speeds_m_s.front();
   fm.build_options_.max_omega = 2.0 * std::numbers::pi * f_max * 1.1;
-  AEROMU_ASSIGN_OR_RETURN(aeroelastic::WingSystem ws, fm.Build(fm.nominal_));
-  fm.base_ = std::make_shared<const aeroelastic::WingSystem>(std::move(ws));
-  // The data's largest k, with room for the window and a blockage down to -0.05.
-  fm.fit_k_max_ = 1.15 * fm.build_options_.max_omega * fm.base_->system.b_ref / data.speeds_m_s.front();
+  if (options.nominal_table) {
+    AEROMU_ASSIGN_OR_RETURN(aeroelastic::WingSystem ws, fm.Build(fm.nominal_));
+    fm.base_ = std::make_shared<const aeroelastic::WingSystem>(std::move(ws));
+  }
+  // The data's largest k, with room for the window and a blockage down to -0.05 (b_ref:
+  // every table's, aero_table.cc).
+  const double b_ref = aero::ReferenceSemichord(fm.nominal_.aero, fm.nominal_.structure);
+  fm.fit_k_max_ = 1.15 * fm.build_options_.max_omega * b_ref / data.speeds_m_s.front();
   AEROMU_ASSIGN_OR_RETURN(aeroelastic::AeroelasticSystem fs, fm.FitBuild(fm.nominal_));
   fm.fit_base_ = std::make_shared<const aeroelastic::AeroelasticSystem>(std::move(fs));
   const int os = std::max(1, options.oversample);

@@ -40,6 +40,10 @@ struct ForwardOptions {
   int fit_k_points = 10;
   /// Also sample the lifting line's Eqs. (6)-(7) decomposition (for a correction on terms).
   bool sample_decomposition = false;
+  /// Also build the nominal model on its own table (the model's k points, down to the
+  /// p-k start): WHERE, the flutter points and the before/after figures need it; the
+  /// candidate fits alone (a server's chunk) do not.
+  bool nominal_table = true;
 };
 
 /// A smooth-in-k correction of the nominal aerodynamics, a nuisance inside every
@@ -77,7 +81,9 @@ class ForwardModel {
                                        const ForwardOptions& options = {});
 
   const aeroelastic::WingModel& nominal() const { return nominal_; }
+  /// The nominal model on its own table; only with ForwardOptions::nominal_table.
   const aeroelastic::WingSystem& nominal_system() const { return *base_; }
+  bool has_nominal_system() const { return base_ != nullptr; }
   const aeroelastic::AeroelasticSystem& fit_nominal_system() const { return *fit_base_; }
   const DataSet& data() const { return *data_; }
 

@@ -38,7 +38,7 @@ class HypothesisProblem {
     }
     // A mounted store brings its own mode (structure::WingStructure::KeptModes).
     layout_.store_modes = static_cast<int>(std::count(h.effects.begin(), h.effects.end(), Effect::kMountedStore));
-    layout_.n_modes = fm.nominal_system().system.num_modes() + layout_.store_modes;
+    layout_.n_modes = fm.fit_nominal_system().num_modes() + layout_.store_modes;
     if (o.aero_correction != AeroCorrectionForm::kNone) {
       const int terms = o.aero_correction == AeroCorrectionForm::kPerTerm ? fm.circulation_terms() : 0;
       on_terms_ = terms > 0;

@@ -4,13 +4,16 @@
 // embedded job's document byte for byte, and so does one named server that
 // concludes itself; `aeromu diagnose --server auto` prints the embedded JSON;
 // bad diagnose requests get a clear error naming the field, and the server
-// stays up and serves the next job.
+// stays up and serves the next job. A split job ended before its chunks are back
+// (cancelled, or its client destroyed) ends its concluder too, which prepares the
+// conclusion while the servers fit.
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <optional>
 #include <set>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -34,6 +37,7 @@ using testing::ServerProcess;
 // Domains of this file (client tests: 200-209, service tests: 210-214, 219-220).
 constexpr int kDomainSplit = 215;
 constexpr int kDomainBad = 216;
+constexpr int kDomainEnded = 217;
 
 std::unique_ptr<ServerProcess> StartServer(int domain, const std::string& id) {
   ServerOptions o;
@@ -115,6 +119,44 @@ TEST(DiagnoseService, CandidatesSplitOverTwoServersAreTheEmbeddedJob) {
   EXPECT_FALSE(json::parse(local.out).contains(jobs::kDiagnosisDetailKey));
   EXPECT_EQ(dds.out, local.out);
   std::remove(csv.c_str());
+}
+
+TEST(DiagnoseService, ASplitJobEndedBeforeItsChunksAreBackEndsItsConcluder) {
+  auto a = StartServer(kDomainEnded, "diag-end-a");
+  auto b = StartServer(kDomainEnded, "diag-end-b");
+  ASSERT_TRUE(a && b);
+  ASSERT_FALSE(Embedded().is_null());
+  auto made = MakeClient(kDomainEnded);
+  ASSERT_TRUE(made.ok()) << made.status();
+  std::optional<Client> client(std::move(made).value());
+  ASSERT_TRUE(client->WaitForServers(2, 20s).ok());
+  SubmitOptions so;
+  so.timeout = 5min;
+  // Both chunks out: their concluder is preparing by then.
+  auto wait_both_out = [](const JobHandle& h) {
+    const auto until = std::chrono::steady_clock::now() + 20s;
+    while (std::chrono::steady_clock::now() < until && h.chunks().size() < 2) std::this_thread::sleep_for(10ms);
+    return h.chunks().size() == 2;
+  };
+  auto h = client->Submit(testing::SmallDiagnosisRequest(), so);
+  ASSERT_TRUE(h.ok()) << h.status();
+  ASSERT_TRUE(wait_both_out(*h));
+  h->Cancel();
+  const StatusOr<json> cancelled = h->WaitDocument(std::chrono::steady_clock::now() + 60s);
+  EXPECT_EQ(cancelled.status().code(), StatusCode::kCancelled) << cancelled.status();
+
+  // The same client concludes the next split job as the embedded one.
+  StatusOr<json> next = RunOn(*client, testing::SmallDiagnosisRequest(), SubmitOptions{});
+  ASSERT_TRUE(next.ok()) << next.status();
+  EXPECT_EQ(next->dump(), Embedded().dump());
+
+  // A client destroyed with a split job out: its destructor returns, the job ends cancelled.
+  auto gone = client->Submit(testing::SmallDiagnosisRequest(), so);
+  ASSERT_TRUE(gone.ok()) << gone.status();
+  ASSERT_TRUE(wait_both_out(*gone));
+  client.reset();
+  const StatusOr<json> ended = gone->WaitDocument(std::chrono::steady_clock::now() + 60s);
+  EXPECT_EQ(ended.status().code(), StatusCode::kCancelled) << ended.status();
 }
 
 TEST(DiagnoseService, BadRequestsGetClearErrorsAndTheServerStaysUp) {

@@ -182,6 +182,38 @@ TEST(Diagnose, AFlutterPointThatCannotBeSolvedSaysWhy) {
   EXPECT_TRUE(said);
 }
 
+// A server's chunk sets up for candidate fits only (no nominal table, no WHERE): its
+// `none` and single fits are bit for bit those of the full setup, which the client's
+// conclusion uses; the fits-only setup itself refuses to conclude.
+TEST(Diagnose, ASetupForFitsOnlyFitsTheFullSetupsBitsAndCannotConclude) {
+  aeroelastic::WingModel truth = Kth();
+  for (auto& s : truth.structure.sensors) s.delay_s = 0.004;
+  const auto rows = Synthetic(truth, 0.95, 29, 5);
+  DiagnosisOptions o = Options();
+  o.candidates = {Effect::kSensorDelay, Effect::kAddedMass};
+  auto full = SetUpDiagnosis(Kth(), rows, o);
+  ASSERT_TRUE(full.ok()) << full.status();
+  o.forward.nominal_table = false;
+  auto lean = SetUpDiagnosis(Kth(), rows, o);
+  ASSERT_TRUE(lean.ok()) << lean.status();
+  EXPECT_FALSE(lean->forward->has_nominal_system());
+  EXPECT_TRUE(lean->cells.empty());
+  EXPECT_EQ(lean->b_ref, full->b_ref);
+  std::vector<FitResult> a, b;
+  NoneAndSingles(*full, o, &a);
+  NoneAndSingles(*lean, o, &b);
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].values, b[i].values) << a[i].hypothesis.Name();
+    EXPECT_EQ(a[i].chi2_train, b[i].chi2_train) << a[i].hypothesis.Name();
+    EXPECT_EQ(a[i].prediction, b[i].prediction) << a[i].hypothesis.Name();
+  }
+  const auto concluded = ConcludeDiagnosis(*lean, b, o);
+  EXPECT_EQ(concluded.status().code(), StatusCode::kFailedPrecondition);
+  EXPECT_TRUE(ConcludeDiagnosis(*full, b, o).ok());
+}
+
 TEST(Diagnose, RecoversASensorDelayWithinItsInterval) {
   aeroelastic::WingModel truth = Kth();
   for (auto& s : truth.structure.sensors) s.delay_s = 0.012;
