@@ -273,14 +273,20 @@ Status ForwardModel::Predict(const aeroelastic::AeroelasticSystem& system, const
       for (std::size_t r = 0; r < d.sensor_rows.size(); ++r) C.row(r) = s.C.row(d.sensor_rows[r]);
       const Eigen::VectorXd zeta = s.ZetaVector();
       frf.g.resize(C.rows(), static_cast<Eigen::Index>(g.fine_hz.size()));
+      // Per fine point the same arithmetic; the operands live outside the loop (no allocations).
+      const Eigen::MatrixXcd Cc = C.cast<std::complex<double>>();
+      const Eigen::VectorXcd fc = s.f.cast<std::complex<double>>();
       Eigen::MatrixXcd Q(M, M);
+      Eigen::PartialPivLU<Eigen::MatrixXcd> lu(M);
+      Eigen::VectorXcd rhs(M), eta(M), y(C.rows()), out_factor(C.rows());
+      Eigen::MatrixXcd Qi(M, M), deta(M, Mn + n_corr);  // every column set at every point
       // Per fine point, d y / d nuisance (sensors x columns), if asked for.
       std::vector<Eigen::MatrixXcd> dy;
       if (d_nuisance) dy.resize(g.fine_hz.size());
       for (std::size_t j = 0; j < g.fine_hz.size(); ++j) {
         const double w = 2.0 * std::numbers::pi * g.fine_hz[j];
         const aero::GeneralizedForces& a = samples->at[i][j];
-        Eigen::VectorXcd rhs = -w * w * s.f.cast<std::complex<double>>();
+        rhs = -w * w * fc;
         if (corrected && correction->on_terms) {
           if (samples->decomposition.size() <= static_cast<std::size_t>(i) || samples->decomposition[i].size() <= j)
             return FailedPrecondition("an aerodynamic correction on circulation terms needs the lifting line");
@@ -301,19 +307,17 @@ Status ForwardModel::Predict(const aeroelastic::AeroelasticSystem& system, const
         }
         for (int m = 0; m < M; ++m)
           Q(m, m) += -w * w + s.Omega(m) * s.Omega(m) + std::complex<double>(0.0, 2.0 * zeta(m) * s.Omega(m) * w);
-        const Eigen::PartialPivLU<Eigen::MatrixXcd> lu = Q.partialPivLu();
-        const Eigen::VectorXcd eta = lu.solve(rhs);
+        lu.compute(Q);
+        eta = lu.solve(rhs);
         const std::complex<double> in = s.InputFactor(w);
-        const Eigen::VectorXcd y = C.cast<std::complex<double>>() * eta;
-        Eigen::VectorXcd out_factor(C.rows());
+        y.noalias() = Cc * eta;
         for (Eigen::Index r = 0; r < C.rows(); ++r) {
           out_factor(r) = s.OutputFactor(d.sensor_rows[r], w) * in;
           frf.g(r, static_cast<Eigen::Index>(j)) = out_factor(r) * y(r);
         }
         if (d_nuisance) {
           // Columns of d eta: frequency factors, then the correction's (Re, Im) pairs.
-          const Eigen::MatrixXcd Qi = lu.inverse();
-          Eigen::MatrixXcd deta(M, Mn + n_corr);
+          Qi = lu.inverse();
           for (int m = 0; m < M; ++m) {
             const double phi = scaled ? omega_factors(m) : 1.0;
             const std::complex<double> dQ(2.0 * s.Omega(m) * s.Omega(m) / phi, 2.0 * zeta(m) * s.Omega(m) * w / phi);
@@ -345,7 +349,7 @@ Status ForwardModel::Predict(const aeroelastic::AeroelasticSystem& system, const
               }
             }
           }
-          dy[j] = (out_factor.asDiagonal() * C.cast<std::complex<double>>()) * deta;
+          dy[j] = (out_factor.asDiagonal() * Cc) * deta;
         }
       }
       if (d_nuisance)
