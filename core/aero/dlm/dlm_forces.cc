@@ -53,16 +53,17 @@ StatusOr<DlmWing> DlmWing::Create(const structure::WingStructure& wing,
     out.dof_key_.push_back(modal.root_slope_free ? 1.0 : 0.0);
     out.dof_key_.push_back(modal.root_twist_free ? 1.0 : 0.0);
     out.dof_key_.push_back(static_cast<double>(modal.store_dofs));
-    // The flap's pressures solve D(nu) for its normalwash, which no mode enters: keyed on
-    // the lattice and that normalwash's inputs (-1 keeps it apart from dof_key_).
-    const int M = static_cast<int>(out.bm_.Z.cols());
-    out.flap_key_ = out.key_;
-    out.flap_key_.push_back(-1.0);
-    for (const Eigen::VectorXd& v : {Eigen::VectorXd(out.bm_.H.col(M)), Eigen::VectorXd(out.bm_.G.col(M)),
-                                     out.bm_.flap_chord_m})
-      out.flap_key_.insert(out.flap_key_.end(), v.data(), v.data() + v.size());
-    out.flap_key_.push_back(out.flap_effectiveness_);
-    out.flap_key_.push_back(out.flap_lag_flap_chords_);
+    // The full flap's pressures solve D(nu) for its normalwash, which no mode enters:
+    // keyed on the lattice and the flap's box columns (-1 keeps it apart from dof_key_).
+    // A flap of other effectiveness is solved at each build: a fit of the effectiveness
+    // would fill the cache with entries for one value each.
+    if (out.flap_effectiveness_ == 1.0) {
+      const int M = static_cast<int>(out.bm_.Z.cols());
+      out.flap_key_ = out.key_;
+      out.flap_key_.push_back(-1.0);
+      for (const Eigen::VectorXd& v : {Eigen::VectorXd(out.bm_.H.col(M)), Eigen::VectorXd(out.bm_.G.col(M))})
+        out.flap_key_.insert(out.flap_key_.end(), v.data(), v.data() + v.size());
+    }
   }
   return out;
 }
@@ -110,8 +111,10 @@ StatusOr<ModalForces> DlmWing::Compute(double k, double b_ref) const {
   if (dof_basis_) {
     const std::shared_ptr<const Eigen::MatrixXcd> K =
         LatticeCache::Shared().DofForces(dof_key_, nu, [&] { return DofForces(nu); });
+    auto flap = [&] { return Eigen::MatrixXcd(Solve(nu, FlapNormalwash(nu))); };
     const std::shared_ptr<const Eigen::MatrixXcd> dcp_flap =
-        LatticeCache::Shared().DofForces(flap_key_, nu, [&] { return Eigen::MatrixXcd(Solve(nu, FlapNormalwash(nu))); });
+        flap_key_.empty() ? std::make_shared<const Eigen::MatrixXcd>(flap())
+                          : LatticeCache::Shared().DofForces(flap_key_, nu, flap);
     if (!K->allFinite() || !dcp_flap->allFinite()) return Internal("doublet lattice: singular influence matrix");
     f.A = Phi_.transpose().cast<cd>() * (*K) * Phi_.cast<cd>();
     f.a = ZtS_.cast<cd>() * dcp_flap->col(0);

@@ -16,7 +16,7 @@
 //   A = Phi^T K Phi,  K(nu) = Z_dof^T diag(area) D(nu)^-1 (i nu H_dof + G_dof),
 // with K cached per lattice, FE mesh and frequency: a fit that re-solves the modes
 // (masses, springs) pays one M-column product per frequency instead of a solve. The
-// flap's pressures D^-1 w_flap, in which no mode enters, are cached beside K.
+// full flap's pressures D^-1 w_flap, in which no mode enters, are cached beside K.
 #pragma once
 
 #include <Eigen/Dense>
@@ -75,7 +75,7 @@ class DlmWing {
   BoxModes bm_dof_;
   Eigen::MatrixXd Phi_;
   std::vector<double> dof_key_;
-  std::vector<double> flap_key_;  // the flap pressures' LatticeCache key (the lattice's and the normalwash's)
+  std::vector<double> flap_key_;  // the full flap's pressures' LatticeCache key; empty: not cached
   std::shared_ptr<const SteadyAicFactor> steady_lu_;  // LatticeCache::Shared()'s
 };
 

@@ -6,7 +6,7 @@
 // flap effectiveness (the flap column is solved as before), and with a mounted
 // store (its DOF carries no load; one more mode). A second wing of other
 // masses on the same lattice is served the first one's K and still agrees; a
-// flap of another effectiveness on that lattice is not served the first flap's
+// flap of another effectiveness on that lattice is not served the full flap's
 // cached pressures.
 #include <gtest/gtest.h>
 
