@@ -55,6 +55,12 @@ struct EffectSpec {
   bool moves_modes = false;
   /// The physical signature the evidence text quotes.
   std::string signature;
+  /// Every parameter's null value, in order: the effect at its weakest (a pair's partner starts there).
+  std::vector<double> NullValues() const {
+    std::vector<double> v;
+    for (const ParamSpec& p : params) v.push_back(p.null_value);
+    return v;
+  }
 };
 
 /// The parameters of `e` for `model` (ranges scale with its span and chord, the root

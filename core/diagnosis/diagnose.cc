@@ -320,11 +320,8 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
         // (on the benchmark's data the store's pair ended at chi2_eff 4.6 scanned from
         // it, 2.3 from the nominal); and tried from both singles' values. Such a pair may
         // end worse than its single, which then outranks it.
-        const EffectSpec spec = SpecFor(b.hypothesis.effects[0], model);
-        std::vector<double> null;
-        for (const ParamSpec& p : spec.params) null.push_back(p.null_value);
         fo.extra_starts.push_back({fo.start, a.omega_factors, a.aero_correction});
-        fo.start = {a.values[0], null};
+        fo.start = {a.values[0], SpecFor(b.hypothesis.effects[0], model).NullValues()};
         fo.scan_effect = 1;
         fo.start_omega_factors = Eigen::VectorXd();
         fo.start_correction = AeroCorrection{};

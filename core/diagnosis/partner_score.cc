@@ -49,9 +49,7 @@ StatusOr<PartnerScore> ScorePartner(const ForwardModel& fm, const FitResult& bas
     return InvalidArgument("ScorePartner: the base's values do not match its effect's parameters");
 
   // x0: the single's optimum, the partner at its null.
-  std::vector<double> null;
-  for (const ParamSpec& p : L.specs[1].params) null.push_back(p.null_value);
-  std::vector<double> x = prob.Point({base.values[0], null}, base.omega_factors, base.aero_correction);
+  std::vector<double> x = prob.Point({base.values[0], L.specs[1].NullValues()}, base.omega_factors, base.aero_correction);
   const int p0 = static_cast<int>(L.specs[0].params.size());
   const int np = static_cast<int>(L.specs[1].params.size());
   x = internal::Clamp(x, lo, hi);
