@@ -36,11 +36,14 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
   x0 = Clamp(x0, lo, hi);
   // The best start from x0 and the null effect, then a scan of the first parameter,
   // where the effect's size lives. The root springs are scanned together (a compliant
-  // clamp softens bending and torsion alike) or, with `root_grid`, over a grid of both:
+  // clamp softens bending and torsion alike) or, in the `thorough` pass (once per fit,
+  // on the nominal nuisance), over a grid of both:
   // a soft root reorders the modes and the cost is then multimodal in the torsion
   // spring (s77/c028: chi2_eff 230 from the diagonal scan, 2.5 from the grid). An added
   // mass is scanned over mass x span station (its place decides which modes move).
-  auto best_start = [&](const std::vector<double>& from0, bool root_grid, double* best_cost) {
+  using Start = std::pair<std::vector<double>, double>;  // a point and its cost
+  auto best_start = [&](const std::vector<double>& from0, bool thorough, double* best_cost,
+                        std::vector<Start>* alternatives) {
     std::vector<double> best = from0;
     *best_cost = prob.Cost(from0.data());
     auto cost_at = [&](const std::vector<double>& x) {
@@ -71,9 +74,13 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
         }
       }
     }
-    for (const FitOptions::Start& st : o.extra_starts)
-      cost_at(Clamp(prob.Point(st.values, st.omega_factors, st.correction), lo, hi));
-    if (!o.start.empty() && o.scan_effect < 0) return best;
+    if (o.scan_effect >= 0) {
+      // The further starts are fitted on their own (below), not scanned from.
+    } else {
+      for (const FitOptions::Start& st : o.extra_starts)
+        cost_at(Clamp(prob.Point(st.values, st.omega_factors, st.correction), lo, hi));
+      if (!o.start.empty()) return best;
+    }
     int k = 0;
     for (std::size_t e = 0; e < L.specs.size(); ++e) {
       const EffectSpec& s = L.specs[e];
@@ -88,7 +95,7 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
         const double top = p.scan_hi > 0.0 ? std::min(hi[j], p.log ? std::log(p.scan_hi) : p.scan_hi) : hi[j];
         return lo[j] + (top - lo[j]) * (i + 0.5) / n;
       };
-      if (s.effect == Effect::kRootFlexibility && root_grid) {
+      if (s.effect == Effect::kRootFlexibility && thorough) {
         const int n = std::max(2, o.root_scan_points);
         for (int i = 0; i < n; ++i)
           for (int j = 0; j < n; ++j) {
@@ -98,16 +105,39 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
             cost_at(x);
           }
       } else if (s.effect == Effect::kMountedStore) {
-        // Mount frequency x mass: the store's mode beside each of the wing's modes in
-        // turn, a light and a heavy store.
+        // Mount frequency x mass x chord station: the store's mode beside each of the
+        // wing's modes in turn, a light and a heavy store, at 1/6, 1/2 and 5/6 of the
+        // chord (the sign and size of its torsion coupling: at mid-chord alone the scan
+        // missed stores at 0.18 c and 0.76 c, s77/c016 and c026; at 1/4 and 3/4 alone it
+        // missed s78s/c035 and c004, at 0.56 c and 0.59 c).
         const int n = std::max(2, o.store_scan_points);
+        constexpr int kStations = 3;
+        std::vector<double> side[kStations];
+        std::vector<double> side_cost(kStations, std::numeric_limits<double>::infinity());
         for (int i = 0; i < n; ++i)
-          for (int j = 0; j < 2; ++j) {
-            std::vector<double> x = from;
-            x[k] = at(k, i, n);
-            x[k + 1] = at(k + 1, 1 + 2 * j, 4);
-            cost_at(x);
-          }
+          for (int j = 0; j < 2; ++j)
+            for (int m = 0; m < kStations; ++m) {
+              std::vector<double> x = from;
+              x[k] = at(k, i, n);
+              x[k + 1] = at(k + 1, 1 + 2 * j, 4);
+              x[k + 4] = at(k + 4, m, kStations);
+              const double c = prob.Cost(x.data());
+              if (c < side_cost[m]) {
+                side_cost[m] = c;
+                side[m] = x;
+              }
+              if (c < *best_cost) {
+                *best_cost = c;
+                best = x;
+              }
+            }
+        // On the nominal nuisance, the best start at each other station is fitted too:
+        // the cheapest scan point need not lie in the store's basin (test
+        // Diagnose.PairsALatencyWithTheStoreItHides: the store behind a latency, its pair
+        // at chi2_eff 4.0 without it, 0.69 with it). Once per fit, as the root's grid.
+        if (thorough)
+          for (int m = 0; m < kStations; ++m)
+            if (std::isfinite(side_cost[m]) && side[m] != best) alternatives->push_back({side[m], side_cost[m]});
       } else {
         const int scan = s.rebuilds ? (s.effect == Effect::kRootFlexibility ? 7 : 3) : 9;
         for (int i = 0; i < scan; ++i) {
@@ -166,20 +196,49 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
   };
   double start_cost = 0.0;
   const bool warm_nuisance = warm || prob.WarmFactors(o.start_omega_factors);
-  const std::vector<double> start = best_start(x0, !(moves_modes && warm_nuisance), &start_cost);
+  std::vector<Start> alternatives;
+  const std::vector<double> start = best_start(x0, !(moves_modes && warm_nuisance), &start_cost, &alternatives);
   Solved fit = solve(start, start_cost);
+  auto solve_alternatives = [&](std::vector<Start>* alt) {
+    for (const Start& a : *alt) {
+      Solved r = solve(a.first, a.second);
+      if (r.cost < fit.cost) fit = std::move(r);
+    }
+    alt->clear();
+  };
+  solve_alternatives(&alternatives);
+  // A scanned effect's further starts, fitted from the best of them: scanned from there,
+  // the partner of a pair would be sought on a nuisance that has absorbed part of it
+  // (s78s/c010, a store behind an 18 ms latency: the store's scan on the latency's
+  // nuisance ended at chi2_eff 73, on the nominal one at 0.69; test
+  // Diagnose.PairsALatencyWithTheStoreItHides).
+  if (o.scan_effect >= 0 && !o.extra_starts.empty()) {
+    std::vector<double> xe;
+    double ce = std::numeric_limits<double>::infinity();
+    for (const FitOptions::Start& st : o.extra_starts) {
+      std::vector<double> x = Clamp(prob.Point(st.values, st.omega_factors, st.correction), lo, hi);
+      const double c = prob.Cost(x.data());
+      if (c < ce) {
+        ce = c;
+        xe = std::move(x);
+      }
+    }
+    Solved e = solve(xe, ce);
+    if (e.cost < fit.cost) fit = std::move(e);
+  }
   // Effects that move the modes also start from the nominal nuisance (factors 1, no
   // correction): the `none` fit's per-mode correction belongs to the nominal modes and
   // has absorbed part of the effect, a basin the fit could not leave (a compliant root
   // on the lattice: chi2_eff 300 from the warm start, 2.2 from the cold one). The
   // root's grid scan runs once, from the cold start.
-  if (moves_modes && warm_nuisance) {
+  if (moves_modes && warm_nuisance && o.cold_start) {
     std::vector<double> cold = x0;
     for (int j = L.n_effect; j < L.size(); ++j) cold[j] = j < L.first_correction() ? 1.0 : 0.0;
     double cold_cost = 0.0;
-    const std::vector<double> cold_start = best_start(Clamp(cold, lo, hi), true, &cold_cost);
+    const std::vector<double> cold_start = best_start(Clamp(cold, lo, hi), true, &cold_cost, &alternatives);
     Solved c = solve(cold_start, cold_cost);
     if (c.cost < fit.cost) fit = std::move(c);
+    solve_alternatives(&alternatives);
   }
   if (!std::isfinite(fit.cost))
     return Status(StatusCode::kNumericalIssue, "hypothesis " + h.Name() + ": the model fails at the starting values");
@@ -219,6 +278,16 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
   }
   out.evaluations = prob.evaluations();
   return out;
+}
+
+double ObjectiveAt(const ForwardModel& fm, const Hypothesis& h, const FitOptions& o,
+                   const std::vector<std::vector<double>>& values, const Eigen::VectorXd& omega_factors,
+                   const AeroCorrection& correction) {
+  HypothesisProblem prob(fm, h, o);
+  std::vector<double> lo, hi;
+  prob.Bounds(&lo, &hi);
+  const std::vector<double> x = Clamp(prob.Point(values, omega_factors, correction), lo, hi);
+  return prob.Cost(x.data());
 }
 
 }  // namespace aeromu::diagnosis

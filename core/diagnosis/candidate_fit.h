@@ -44,7 +44,7 @@ struct FitOptions {
   /// spec's scan range, both springs: root_scan_points^2 rebuilds).
   int root_scan_points = 10;
   /// Points of the mounted store's start scan over its mount frequency (log-spaced up
-  /// to the spec's scan_hi), each with a light and a heavy store.
+  /// to the spec's scan_hi), each with a light and a heavy store at 1/6, 1/2 and 5/6 of the chord.
   int store_scan_points = 12;
   /// Starting values per effect (physical, SpecFor order); empty = the spec's starts
   /// and a coarse scan of the first parameter.
@@ -66,6 +66,10 @@ struct FitOptions {
     AeroCorrection correction;
   };
   std::vector<Start> extra_starts;
+  /// Effects that move the modes, started from a warm nuisance, also start from the
+  /// nominal one with their own scan (FitHypothesis); off for a refit from a point
+  /// already known to be better than the fit's.
+  bool cold_start = true;
 };
 
 struct FitResult {
@@ -88,5 +92,15 @@ struct FitResult {
 std::vector<double> EffectiveSigma(const DataSet& data, double model_error_relative);
 
 StatusOr<FitResult> FitHypothesis(const ForwardModel& model, const Hypothesis& h, const FitOptions& options = {});
+
+/// The objective a fit minimises, chi^2 over the training points plus the priors' cost.
+inline double Objective(const FitResult& f) { return f.chi2_train + f.prior_cost; }
+
+/// The objective of `h` at a point (physical values per effect, frequency factors,
+/// correction; clamped to the bounds), without a fit: whether a point found by another
+/// hypothesis's fit is a better start. Infinite where the model fails there.
+double ObjectiveAt(const ForwardModel& model, const Hypothesis& h, const FitOptions& options,
+                   const std::vector<std::vector<double>>& values, const Eigen::VectorXd& omega_factors,
+                   const AeroCorrection& correction);
 
 }  // namespace aeromu::diagnosis

@@ -347,6 +347,56 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
       }
     }
   }
+  // A single contains each of its pairs with the partner at its null. Where the pair's
+  // point, the partner removed, is below the single's optimum, the pair's fit found a
+  // better basin of the single's own effect (s77/c016 of the virtual tunnel: a store
+  // with a 0.1 ms latency, the latency at its bound, ranked above the store alone): the
+  // single is fitted again from there, so that no pair is named for its single's basin.
+  if (o.singles_from_pairs) {
+    std::map<std::size_t, std::size_t> single_of;  // effect -> its single in `done`
+    for (std::size_t i = 1; i < done.size(); ++i)
+      if (done[i].hypothesis.effects.size() == 1) single_of[static_cast<std::size_t>(done[i].hypothesis.effects[0])] = i;
+    struct Trial {
+      std::size_t single, pair, member;
+      double objective = std::numeric_limits<double>::infinity();
+    };
+    std::vector<Trial> trials;
+    for (std::size_t p = 1; p < done.size(); ++p)
+      if (done[p].hypothesis.effects.size() == 2)
+        for (std::size_t m = 0; m < 2; ++m)
+          if (const auto it = single_of.find(static_cast<std::size_t>(done[p].hypothesis.effects[m]));
+              it != single_of.end() && Objective(done[p]) < Objective(done[it->second]))
+            trials.push_back({it->second, p, m});
+    // The pair's nuisance; a store's extra mode (the highest at its null) dropped.
+    auto start_of = [&](const Trial& t) {
+      const FitResult& single = done[t.single];
+      const FitResult& pair = done[t.pair];
+      FitOptions fo = warm;
+      fo.start = {pair.values[t.member]};
+      fo.start_omega_factors = pair.omega_factors.head(std::min(pair.omega_factors.size(), single.omega_factors.size()));
+      fo.start_correction = pair.aero_correction;
+      const Eigen::Index rows = std::min(pair.aero_correction.c.rows(), single.aero_correction.c.rows());
+      fo.start_correction.c = pair.aero_correction.c.topRows(rows);
+      fo.cold_start = false;
+      return fo;
+    };
+    ForEach(o.parallel_for, static_cast<int>(trials.size()), [&](int i) {
+      Trial& t = trials[i];
+      const FitOptions fo = start_of(t);
+      t.objective = ObjectiveAt(fm, done[t.single].hypothesis, fo, fo.start, fo.start_omega_factors, fo.start_correction);
+    });
+    std::map<std::size_t, const Trial*> best;  // per single, its best pair's point below it
+    for (const Trial& t : trials)
+      if (t.objective < Objective(done[t.single]) && (!best.count(t.single) || t.objective < best[t.single]->objective))
+        best[t.single] = &t;
+    std::vector<const Trial*> refit;
+    for (const auto& [single, t] : best) refit.push_back(t);
+    std::vector<StatusOr<FitResult>> rf(refit.size(), Status(StatusCode::kInternal, "not run"));
+    ForEach(o.parallel_for, static_cast<int>(refit.size()),
+            [&](int i) { rf[i] = FitHypothesis(fm, done[refit[i]->single].hypothesis, start_of(*refit[i])); });
+    for (std::size_t i = 0; i < refit.size(); ++i)
+      if (rf[i].ok() && Objective(*rf[i]) < Objective(done[refit[i]->single])) done[refit[i]->single] = std::move(*rf[i]);
+  }
   std::vector<double> speeds = o.flutter_speeds_m_s;
   if (speeds.empty()) {
     // 157 speeds whatever the tunnel's scale (every 0.25 m/s from 3 to 42 m/s for 6-14 m/s data).

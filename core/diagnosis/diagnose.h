@@ -53,6 +53,10 @@ struct DiagnosisOptions {
   /// linearisation promised a fall (the largest promise first), each fit with the
   /// partner's own start scan (FitOptions::scan_effect).
   int unexplained_pairs = 2;
+  /// A single contains each of its pairs with the partner at its null: where a pair's
+  /// point, the partner removed, is below the single's optimum, the single is fitted
+  /// again from there (the pair's fit found a better basin of the single's own effect).
+  bool singles_from_pairs = true;
   // Frozen from the development suites (virtual tunnel, seeds 77, 78 and 79, 210 cases,
   // diagnosed on the doublet lattice; never the sealed seeds 2026 and 2027), docs/diagnosis.md
   // "Calibration".

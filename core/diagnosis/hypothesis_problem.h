@@ -82,12 +82,31 @@ class HypothesisProblem {
     const bool warm_factors = WarmFactors(omega_factors);
     for (int j = 0; j < layout_.n_modes; ++j) x.push_back(warm_factors && j < omega_factors.size() ? omega_factors(j) : 1.0);
     const bool warm = WarmCorrection(correction);
+    const std::size_t c0 = x.size();
     for (int r = 0; r < layout_.correction_rows; ++r)
       for (int j = 0; j < layout_.correction_cols; ++j) {
         const bool has = warm && r < correction.c.rows();
         x.push_back(has ? correction.c(r, j).real() : 0.0);
         x.push_back(has ? correction.c(r, j).imag() : 0.0);
       }
+    // A zero-mean correction is c = x less its rows' mean (Correction), so x is c plus
+    // any constant per coefficient: the one nearest 0 that keeps every row inside the
+    // bound, where c alone would be clamped and no longer be the fit's (a row of c can
+    // reach twice the bound).
+    if (ZeroMean() && warm) {
+      const int w = 2 * layout_.correction_cols, R = layout_.correction_rows;
+      const double b = o_.aero_correction_bound;
+      for (int q = 0; q < w; ++q) {
+        double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+        for (int r = 0; r < R; ++r) {
+          const double v = x[c0 + static_cast<std::size_t>(r * w + q)];
+          lo = std::max(lo, -b - v);
+          hi = std::min(hi, b - v);
+        }
+        const double t = lo <= hi ? std::clamp(0.0, lo, hi) : 0.5 * (lo + hi);
+        for (int r = 0; r < R; ++r) x[c0 + static_cast<std::size_t>(r * w + q)] += t;
+      }
+    }
     return x;
   }
   /// `omega_factors` can start this hypothesis's: one per mode, or the stores' fewer.

@@ -353,6 +353,32 @@ TEST(Diagnose, AMountedStoreEndsNoWorseThanNone) {
   EXPECT_LE(0.5 * store->chi2_train + store->prior_cost, (0.5 * none->chi2_train + none->prior_cost) * (1.0 + 1e-9));
 }
 
+// A store well aft of the elastic axis with its mount between the second bending and the
+// first torsion mode (s77/c026 of the virtual tunnel: 73 g at 0.76 c, 8.3 Hz): the start
+// scan over the mount frequency and mass alone, with the store at mid-chord, led to a
+// basin at the mount's stiff bound (chi2_eff 51.5 here against 0.66, and 38.6 on the
+// tunnel case). The scan also runs over the chord (0.25 c and 0.75 c); a store forward of
+// the axis at 10.5 Hz (s77/c016) was missed the same way on the lattice.
+TEST(Diagnose, FindsAStoreAwayFromMidChord) {
+  aeroelastic::WingModel truth = Kth();
+  const structure::MountedStore store{1.50, 0.267, 0.0726, 8.27, 0.025};
+  truth.structure.mounted_stores.push_back(store);
+  const DiagnosisOptions o = Options();
+  auto setup = SetUpDiagnosis(Kth(), Synthetic(truth, 0.95, 29, 23), o);
+  ASSERT_TRUE(setup.ok()) << setup.status().message();
+  auto none = FitNone(*setup, o);
+  ASSERT_TRUE(none.ok()) << none.status().message();
+  FitOptions fo = o.fit;
+  fo.start_omega_factors = none->omega_factors;  // as FitSingles starts every single
+  fo.start_correction = none->aero_correction;
+  auto fit = FitHypothesis(*setup->forward, Hypothesis{{Effect::kMountedStore}}, fo);
+  ASSERT_TRUE(fit.ok()) << fit.status().message();
+  // The right model ends at the noise (0.66 here, none 73).
+  EXPECT_LT(fit->chi2_train / fit->n_train, 1.0);
+  EXPECT_NEAR(fit->values[0][0] / store.mount_frequency_hz, 1.0, 0.02);
+  EXPECT_NEAR(fit->values[0][4], store.x, 0.01);  // [m]
+}
+
 // The setup, `none` and the singles of a case, once for the several conclusions a test
 // draws from them.
 struct Fitted {
@@ -423,6 +449,40 @@ TEST(Diagnose, PairsTheLatencyWithTheDampingItMasks) {
   ASSERT_TRUE(old.ok()) << old.status().message();
   // The previous rule, the singles' runner-up as the partner, misses the damping here.
   for (const std::string& e : old->effects) EXPECT_NE(e, "structural_damping");
+}
+
+// A single contains each of its pairs with the partner at its null: a single left in a
+// wrong basin (here a 12 ms latency's fit stopped at its 8 ms start, as the store's single
+// of the virtual tunnel's CI case sat beside the store's pair with a latency at its 10 us
+// bound) is fitted again from its pair's point, and the single is named, not the pair.
+TEST(Diagnose, ASingleIsFittedAgainFromItsPairsPoint) {
+  aeroelastic::WingModel truth = Kth();
+  for (auto& s : truth.structure.sensors) s.delay_s = 0.012;
+  DiagnosisOptions o = Options();
+  o.candidates = {Effect::kSensorDelay, Effect::kWallBlockage, Effect::kFlapEffectiveness};
+  Fitted c;
+  ASSERT_NO_FATAL_FAILURE(FitCase(truth, o, 19, &c));
+  ASSERT_EQ(c.fits[1].hypothesis.effects[0], Effect::kSensorDelay);
+  FitOptions stuck = o.fit;
+  stuck.start_omega_factors = c.fits[0].omega_factors;
+  stuck.start_correction = c.fits[0].aero_correction;
+  stuck.start = {{0.008, 0.0}};
+  stuck.max_iterations = 0;
+  auto bad = FitHypothesis(*c.setup.forward, c.fits[1].hypothesis, stuck);
+  ASSERT_TRUE(bad.ok()) << bad.status().message();
+  ASSERT_GT(bad->chi2_train, 2.0 * c.fits[1].chi2_train);  // the wrong basin
+  c.fits[1] = *bad;
+  auto r = ConcludeDiagnosis(c.setup, c.fits, o);
+  ASSERT_TRUE(r.ok()) << r.status().message();
+  EXPECT_EQ(r->effects, std::vector<std::string>{"sensor_delay"});
+  const CandidateResult* d = FindCandidate(*r, "sensor_delay");
+  ASSERT_NE(d, nullptr);
+  ASSERT_FALSE(d->values.empty());
+  EXPECT_NEAR(d->values[0] / 0.012, 1.0, 0.02);
+  o.singles_from_pairs = false;
+  auto old = ConcludeDiagnosis(c.setup, c.fits, o);
+  ASSERT_TRUE(old.ok()) << old.status().message();
+  EXPECT_EQ(old->effects.size(), 2u);  // the pair, named for its single's basin
 }
 
 // A store hidden by a large latency: the store's single, fitted beside an unexplained
