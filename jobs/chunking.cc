@@ -51,10 +51,20 @@ std::vector<std::vector<std::size_t>> CostBalancedChunks(const std::vector<doubl
     out[c].push_back(i);
     load[c] += cost[i];
   }
-  std::erase_if(out, [](const std::vector<std::size_t>& g) { return g.empty(); });
-  for (auto& g : out) std::sort(g.begin(), g.end());
-  std::sort(out.begin(), out.end());
-  return out;
+  std::vector<std::pair<double, std::vector<std::size_t>>> groups;
+  for (std::size_t c = 0; c < chunks; ++c)
+    if (!out[c].empty()) {
+      std::sort(out[c].begin(), out[c].end());
+      groups.push_back({load[c], std::move(out[c])});
+    }
+  // The heaviest first: workers taking the chunks in turn then end together (one fit
+  // far costlier than the rest, queued last, left one worker alone at the end).
+  std::sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first > b.first : a.second < b.second;
+  });
+  std::vector<std::vector<std::size_t>> sorted;
+  for (auto& g : groups) sorted.push_back(std::move(g.second));
+  return sorted;
 }
 
 void PinEnvelope(JobRequest* r) {

@@ -40,7 +40,7 @@ std::vector<std::pair<std::size_t, std::size_t>> ChunkRanges(std::size_t n, std:
 
 /// At most `chunks` non-empty groups of the indices of `cost` of about equal total cost
 /// (longest first onto the lightest group; LPT, within 4/3 of the best), each group in
-/// ascending index order, groups by their first index.
+/// ascending index order, the heaviest group first (ties: by the first index).
 std::vector<std::vector<std::size_t>> CostBalancedChunks(const std::vector<double>& cost, std::size_t chunks);
 
 /// Merges the result documents of a kind's chunks, given in chunk order, into

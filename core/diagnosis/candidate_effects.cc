@@ -156,15 +156,15 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model) {
 
 double RelativeFitCost(Effect e) {
   switch (e) {
-    case Effect::kEndPlates: return 3.7;
-    case Effect::kAddedMass: return 1.1;
+    case Effect::kEndPlates: return 2.26;
+    case Effect::kAddedMass: return 0.86;
     case Effect::kRootFlexibility: return 1.0;
-    case Effect::kFlapEffectiveness: return 0.44;
-    case Effect::kStructuralDamping: return 0.90;
-    case Effect::kWallBlockage: return 0.44;
-    case Effect::kActuator: return 0.32;
-    case Effect::kSensorDelay: return 0.21;
-    case Effect::kMountedStore: return 2.0;
+    case Effect::kFlapEffectiveness: return 0.26;
+    case Effect::kStructuralDamping: return 0.51;
+    case Effect::kWallBlockage: return 0.35;
+    case Effect::kActuator: return 0.27;
+    case Effect::kSensorDelay: return 0.14;
+    case Effect::kMountedStore: return 2.9;
   }
   return 1.0;
 }

@@ -134,8 +134,10 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
         // On the nominal nuisance, the best start at each other station is fitted too:
         // the cheapest scan point need not lie in the store's basin (test
         // Diagnose.PairsALatencyWithTheStoreItHides: the store behind a latency, its pair
-        // at chi2_eff 4.0 without it, 0.69 with it). Once per fit, as the root's grid.
-        if (thorough)
+        // at chi2_eff 4.0 without it in the store's single, 0.69 with it). Once per fit,
+        // as the root's grid; not in a pair's scan of its partner, which also starts from
+        // that single's values (on the benchmark's data they doubled the conclusion's time).
+        if (thorough && o.scan_effect < 0)
           for (int m = 0; m < kStations; ++m)
             if (std::isfinite(side_cost[m]) && side[m] != best) alternatives->push_back({side[m], side_cost[m]});
       } else {

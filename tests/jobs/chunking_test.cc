@@ -31,7 +31,7 @@ std::string RunAndMerge(const JobRequest& r, int chunks, aero::AeroTableCache* c
 }
 
 // Longest first onto the lightest group: every index once, each group ascending, the
-// heaviest group within 4/3 of the best split (Graham's LPT bound).
+// heaviest group within 4/3 of the best split (Graham's LPT bound) and first.
 TEST(Chunking, CostBalancedChunksSpreadTheCost) {
   const std::vector<double> cost = {2.4, 1.1, 0.3, 0.25, 0.7, 2.2, 1.9, 0.35};  // candidates' costs, once
   const auto g = CostBalancedChunks(cost, 2);
@@ -50,8 +50,9 @@ TEST(Chunking, CostBalancedChunksSpreadTheCost) {
   // Total 9.2: the best split is 4.6 / 4.6 ({2.4, 1.9, 0.3}); LPT gives 4.5 / 4.7.
   EXPECT_NEAR(std::max(load[0], load[1]), 4.7, 1e-12);
   EXPECT_LE(std::max(load[0], load[1]), 4.0 / 3.0 * 4.6);
-  EXPECT_EQ(g[0], (std::vector<std::size_t>{0, 1, 2, 4}));
-  EXPECT_EQ(g[1], (std::vector<std::size_t>{3, 5, 6, 7}));
+  // The heavier group first, so that workers taking them in turn end together.
+  EXPECT_EQ(g[0], (std::vector<std::size_t>{3, 5, 6, 7}));
+  EXPECT_EQ(g[1], (std::vector<std::size_t>{0, 1, 2, 4}));
   // Fewer items than chunks: one each; no chunks asked: one group.
   EXPECT_EQ(CostBalancedChunks({1.0, 2.0}, 5).size(), 2u);
   EXPECT_EQ(CostBalancedChunks({1.0, 2.0}, 0).size(), 1u);

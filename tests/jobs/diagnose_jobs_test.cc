@@ -164,8 +164,8 @@ TEST(DiagnoseJob, TwoChunksMergedAndConcludedAreTheWholeJob) {
   EXPECT_EQ(SweepPoints(req), 3u);
   const std::vector<JobRequest> parts = SplitJob(req, 2);
   ASSERT_EQ(parts.size(), 2u);
-  EXPECT_EQ(parts[0].diagnosis.candidates, (std::vector<std::string>{"actuator", "sensor_delay"}));
-  EXPECT_EQ(parts[1].diagnosis.candidates, (std::vector<std::string>{"structural_damping"}));
+  EXPECT_EQ(parts[0].diagnosis.candidates, (std::vector<std::string>{"structural_damping"}));  // the heavier first
+  EXPECT_EQ(parts[1].diagnosis.candidates, (std::vector<std::string>{"actuator", "sensor_delay"}));
   for (const JobRequest& p : parts) EXPECT_TRUE(p.diagnosis.fits_only);
   std::vector<json> docs = RunChunks(parts);
   ASSERT_EQ(docs.size(), parts.size());
@@ -180,7 +180,8 @@ TEST(DiagnoseJob, TwoChunksMergedAndConcludedAreTheWholeJob) {
   ASSERT_TRUE(ConcludeMerged(req, &*merged).ok());
   EXPECT_EQ(merged->dump(), once);
 
-  // Fits that are not the request's candidates in order, or of another shape: refused.
+  // Fits that are not the request's candidates in order, or of another shape: refused
+  // (merged with the actuator's chunk first, so the fits are in the request's order).
   for (const auto& [spoil, expect] : std::vector<std::pair<std::function<void(json&)>, std::string>>{
            {[](json& d) { d["fits"][1] = d["fits"][0]; }, "fits[1] = actuator: fitted twice"},
            {[](json& d) { d["fits"][0]["effects"] = json::array({"wall_blockage"}); },
@@ -193,7 +194,7 @@ TEST(DiagnoseJob, TwoChunksMergedAndConcludedAreTheWholeJob) {
             },
             "diagnose: none: 155 predictions for 156 data points"},
        }) {
-    json d = MergeResultDocuments(JobKind::kDiagnose, docs).value();
+    json d = MergeResultDocuments(JobKind::kDiagnose, {docs[1], docs[0]}).value();
     spoil(d);
     const Status s = ConcludeMerged(req, &d);
     EXPECT_EQ(s.code(), StatusCode::kInvalidArgument) << s;
@@ -221,8 +222,8 @@ TEST(DiagnoseJob, CostBalancedChunksInAnyOrderAreTheWholeJob) {
   ASSERT_TRUE(direct.ok()) << direct.status();
   const std::vector<JobRequest> parts = SplitJob(req, 2);
   ASSERT_EQ(parts.size(), 2u);
-  EXPECT_EQ(parts[0].diagnosis.candidates, (std::vector<std::string>{"actuator", "sensor_delay"}));
-  EXPECT_EQ(parts[1].diagnosis.candidates, (std::vector<std::string>{"structural_damping"}));
+  EXPECT_EQ(parts[0].diagnosis.candidates, (std::vector<std::string>{"structural_damping"}));  // the heavier first
+  EXPECT_EQ(parts[1].diagnosis.candidates, (std::vector<std::string>{"actuator", "sensor_delay"}));
   std::vector<json> docs = RunChunks(parts);
   ASSERT_EQ(docs.size(), parts.size());
   for (bool reversed : {false, true}) {
@@ -247,9 +248,9 @@ TEST(DiagnoseJob, AFailedFitTravelsWithItsChunkAndIsReported) {
     EXPECT_TRUE(d["failed"].empty());
   }
   const std::string why = "hypothesis structural_damping: the model fails at the starting values";
-  ASSERT_EQ(docs[1]["fits"].size(), 1u);  // structural_damping
-  docs[1]["fits"] = json::array();
-  docs[1]["failed"] = json::array({{{"effects", "structural_damping"}, {"error", why}}});
+  ASSERT_EQ(docs[0]["fits"].size(), 1u);  // structural_damping, the heavier chunk
+  docs[0]["fits"] = json::array();
+  docs[0]["failed"] = json::array({{{"effects", "structural_damping"}, {"error", why}}});
   StatusOr<json> merged = MergeResultDocuments(JobKind::kDiagnose, docs);
   ASSERT_TRUE(merged.ok()) << merged.status();
   ASSERT_TRUE(ConcludeMerged(req, &*merged).ok());
@@ -293,7 +294,7 @@ TEST(DiagnoseJob, AFailedFitTravelsWithItsChunkAndIsReported) {
   EXPECT_EQ(back->failed_fits[0].error, why);
 
   // A failure that names no candidate effect: refused, naming it.
-  docs[1]["failed"][0]["effects"] = "warp_drive";
+  docs[0]["failed"][0]["effects"] = "warp_drive";
   json bad = MergeResultDocuments(JobKind::kDiagnose, docs).value();
   const Status s = ConcludeMerged(req, &bad);
   EXPECT_EQ(s.code(), StatusCode::kInvalidArgument) << s;
