@@ -74,9 +74,9 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
         }
       }
     }
-    if (o.scan_effect >= 0) {
-      // The further starts are fitted on their own (below), not scanned from.
-    } else {
+    // With a scanned effect the further starts are fitted on their own (below), not
+    // scanned from.
+    if (o.scan_effect < 0) {
       for (const FitOptions::Start& st : o.extra_starts)
         cost_at(Clamp(prob.Point(st.values, st.omega_factors, st.correction), lo, hi));
       if (!o.start.empty()) return best;
