@@ -52,6 +52,7 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
         *best_cost = c;
         best = x;
       }
+      return c;
     };
     {
       std::vector<double> xn = from0;  // every effect at its null
@@ -121,14 +122,10 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
               x[k] = at(k, i, n);
               x[k + 1] = at(k + 1, 1 + 2 * j, 4);
               x[k + 4] = at(k + 4, m, kStations);
-              const double c = prob.Cost(x.data());
+              const double c = cost_at(x);
               if (c < side_cost[m]) {
                 side_cost[m] = c;
-                side[m] = x;
-              }
-              if (c < *best_cost) {
-                *best_cost = c;
-                best = x;
+                side[m] = std::move(x);
               }
             }
         // On the nominal nuisance, the best start at each other station is fitted too:
@@ -211,9 +208,9 @@ StatusOr<FitResult> FitHypothesis(const ForwardModel& fm, const Hypothesis& h, c
   solve_alternatives(&alternatives);
   // A scanned effect's further starts, fitted from the best of them: scanned from there,
   // the partner of a pair would be sought on a nuisance that has absorbed part of it
-  // (s78s/c010, a store behind an 18 ms latency: the store's scan on the latency's
-  // nuisance ended at chi2_eff 73, on the nominal one at 0.69; test
-  // Diagnose.PairsALatencyWithTheStoreItHides).
+  // (test Diagnose.PairsALatencyWithTheStoreItHides, a store behind an 18 ms latency as in
+  // s78s/c010: the store's scan on the latency's nuisance ended at chi2_eff 73, on the
+  // nominal one at 0.69).
   if (o.scan_effect >= 0 && !o.extra_starts.empty()) {
     std::vector<double> xe;
     double ce = std::numeric_limits<double>::infinity();

@@ -304,6 +304,28 @@ TEST(Diagnose, RecoversALatencyAndItsSpread) {
   EXPECT_EQ(r->updated_model.structure.sensors[2].delay_spread_s, c->values[1]);
 }
 
+// The setup, `none` and one single on the synthetic data of `truth`, the single started
+// from `none`'s nuisance as FitSingles starts every single.
+struct SingleFromNone {
+  DiagnosisSetup setup;
+  FitResult none, single;
+};
+void FitSingleFromNone(const aeroelastic::WingModel& truth, unsigned seed, Effect effect, SingleFromNone* out) {
+  const DiagnosisOptions o = Options();
+  auto setup = SetUpDiagnosis(Kth(), Synthetic(truth, 0.95, 29, seed), o);
+  ASSERT_TRUE(setup.ok()) << setup.status().message();
+  auto none = FitNone(*setup, o);
+  ASSERT_TRUE(none.ok()) << none.status().message();
+  FitOptions fo = o.fit;
+  fo.start_omega_factors = none->omega_factors;
+  fo.start_correction = none->aero_correction;
+  auto single = FitHypothesis(*setup->forward, Hypothesis{{effect}}, fo);
+  ASSERT_TRUE(single.ok()) << single.status().message();
+  out->setup = *setup;
+  out->none = *none;
+  out->single = *single;
+}
+
 // A pair contains each of its singles (the other effect at its null): started from the
 // singles' values, one of which has absorbed the other's effect (here root springs at
 // their softest bound on latency data), it still ends no worse than the right single
@@ -312,23 +334,17 @@ TEST(Diagnose, RecoversALatencyAndItsSpread) {
 TEST(Diagnose, APairEndsNoWorseThanItsBetterSingle) {
   aeroelastic::WingModel truth = Kth();
   for (auto& s : truth.structure.sensors) s.delay_s = 0.012;
-  const DiagnosisOptions o = Options();
-  auto setup = SetUpDiagnosis(Kth(), Synthetic(truth, 0.95, 29, 11), o);
-  ASSERT_TRUE(setup.ok()) << setup.status().message();
-  auto none = FitNone(*setup, o);
-  ASSERT_TRUE(none.ok()) << none.status().message();
-  FitOptions fo = o.fit;
-  fo.start_omega_factors = none->omega_factors;
-  fo.start_correction = none->aero_correction;
-  auto single = FitHypothesis(*setup->forward, Hypothesis{{Effect::kSensorDelay}}, fo);
-  ASSERT_TRUE(single.ok()) << single.status().message();
+  SingleFromNone c;
+  ASSERT_NO_FATAL_FAILURE(FitSingleFromNone(truth, 11, Effect::kSensorDelay, &c));
+  const FitResult& single = c.single;
   const EffectSpec root = SpecFor(Effect::kRootFlexibility, Kth());
-  fo.start_omega_factors = single->omega_factors;  // as ConcludeDiagnosis starts a pair
-  fo.start_correction = single->aero_correction;
-  fo.start = {single->values[0], {root.params[0].lo, root.params[1].lo}};
-  auto pair = FitHypothesis(*setup->forward, Hypothesis{{Effect::kSensorDelay, Effect::kRootFlexibility}}, fo);
+  FitOptions fo = Options().fit;
+  fo.start_omega_factors = single.omega_factors;  // as ConcludeDiagnosis starts a pair
+  fo.start_correction = single.aero_correction;
+  fo.start = {single.values[0], {root.params[0].lo, root.params[1].lo}};
+  auto pair = FitHypothesis(*c.setup.forward, Hypothesis{{Effect::kSensorDelay, Effect::kRootFlexibility}}, fo);
   ASSERT_TRUE(pair.ok()) << pair.status().message();
-  EXPECT_LE(pair->chi2_train, single->chi2_train * (1.0 + 1e-3));
+  EXPECT_LE(pair->chi2_train, single.chi2_train * (1.0 + 1e-3));
 }
 
 // A mounted store's fit contains `none` (the store at its null, its mode the highest):
@@ -339,44 +355,30 @@ TEST(Diagnose, APairEndsNoWorseThanItsBetterSingle) {
 TEST(Diagnose, AMountedStoreEndsNoWorseThanNone) {
   aeroelastic::WingModel truth = Kth();
   truth.aero.blockage = 0.1;
-  const DiagnosisOptions o = Options();
-  auto setup = SetUpDiagnosis(Kth(), Synthetic(truth, 0.95, 29, 17), o);
-  ASSERT_TRUE(setup.ok()) << setup.status().message();
-  auto none = FitNone(*setup, o);
-  ASSERT_TRUE(none.ok()) << none.status().message();
-  FitOptions fo = o.fit;
-  fo.start_omega_factors = none->omega_factors;  // as FitSingles starts every single
-  fo.start_correction = none->aero_correction;
-  auto store = FitHypothesis(*setup->forward, Hypothesis{{Effect::kMountedStore}}, fo);
-  ASSERT_TRUE(store.ok()) << store.status().message();
-  ASSERT_EQ(store->omega_factors.size(), none->omega_factors.size() + 1);
-  EXPECT_LE(0.5 * store->chi2_train + store->prior_cost, (0.5 * none->chi2_train + none->prior_cost) * (1.0 + 1e-9));
+  SingleFromNone c;
+  ASSERT_NO_FATAL_FAILURE(FitSingleFromNone(truth, 17, Effect::kMountedStore, &c));
+  const FitResult &none = c.none, &store = c.single;
+  ASSERT_EQ(store.omega_factors.size(), none.omega_factors.size() + 1);
+  EXPECT_LE(0.5 * store.chi2_train + store.prior_cost, (0.5 * none.chi2_train + none.prior_cost) * (1.0 + 1e-9));
 }
 
 // A store well aft of the elastic axis with its mount between the second bending and the
 // first torsion mode (s77/c026 of the virtual tunnel: 73 g at 0.76 c, 8.3 Hz): the start
 // scan over the mount frequency and mass alone, with the store at mid-chord, led to a
 // basin at the mount's stiff bound (chi2_eff 51.5 here against 0.66, and 38.6 on the
-// tunnel case). The scan also runs over the chord (0.25 c and 0.75 c); a store forward of
+// tunnel case). The scan also runs over the chord (1/6, 1/2 and 5/6 c); a store forward of
 // the axis at 10.5 Hz (s77/c016) was missed the same way on the lattice.
 TEST(Diagnose, FindsAStoreAwayFromMidChord) {
   aeroelastic::WingModel truth = Kth();
   const structure::MountedStore store{1.50, 0.267, 0.0726, 8.27, 0.025};
   truth.structure.mounted_stores.push_back(store);
-  const DiagnosisOptions o = Options();
-  auto setup = SetUpDiagnosis(Kth(), Synthetic(truth, 0.95, 29, 23), o);
-  ASSERT_TRUE(setup.ok()) << setup.status().message();
-  auto none = FitNone(*setup, o);
-  ASSERT_TRUE(none.ok()) << none.status().message();
-  FitOptions fo = o.fit;
-  fo.start_omega_factors = none->omega_factors;  // as FitSingles starts every single
-  fo.start_correction = none->aero_correction;
-  auto fit = FitHypothesis(*setup->forward, Hypothesis{{Effect::kMountedStore}}, fo);
-  ASSERT_TRUE(fit.ok()) << fit.status().message();
+  SingleFromNone c;
+  ASSERT_NO_FATAL_FAILURE(FitSingleFromNone(truth, 23, Effect::kMountedStore, &c));
+  const FitResult& fit = c.single;
   // The right model ends at the noise (0.66 here, none 73).
-  EXPECT_LT(fit->chi2_train / fit->n_train, 1.0);
-  EXPECT_NEAR(fit->values[0][0] / store.mount_frequency_hz, 1.0, 0.02);
-  EXPECT_NEAR(fit->values[0][4], store.x, 0.01);  // [m]
+  EXPECT_LT(fit.chi2_train / fit.n_train, 1.0);
+  EXPECT_NEAR(fit.values[0][0] / store.mount_frequency_hz, 1.0, 0.02);
+  EXPECT_NEAR(fit.values[0][4], store.x, 0.01);  // [m]
 }
 
 // The setup, `none` and the singles of a case, once for the several conclusions a test
