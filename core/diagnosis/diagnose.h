@@ -77,7 +77,9 @@ struct DiagnosisOptions {
       0.012,  // root_flexibility
       0.012,  // wall_blockage
       0.245,  // mounted_store: the same rule on the development suite s78s (76 cases, the
-              // store in the library; its other thresholds agree with the frozen ones to 0.03)
+              // store in the library; its other thresholds agree with the frozen ones to 0.03).
+              // Since a stiff store keeps its own mode, not the wing's next, the rule gives
+              // 0.102 on s77, s78s and s79, which ranks them worse: 0.245 stays.
   };
   double param_penalty = 0.01;        ///< c_p.
   /// chi^2_eff / n below this counts as this in s: fits closer than the noise differ by

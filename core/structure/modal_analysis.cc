@@ -65,6 +65,8 @@ StatusOr<ModalModel> ComputeModalModel(const WingStructure& wing, const ModalOpt
                      (options.solver == EigenSolverKind::kAuto && n <= 2 * num_modes + 20);
   AEROMU_ASSIGN_OR_RETURN(EigenPairs pairs, dense ? SolveLowestDense(beam.K, beam.M, eig)
                                                   : SolveLowestSparse(beam.K, beam.M, eig));
+  // Each store's own mode, not the wing's next mode in its place (a stiff mount).
+  if (options.num_modes == 0) KeepStoresOwnModes(wing, beam.node_y, beam.dofs, beam.K, beam.M, &pairs);
   if ((pairs.lambda.array() <= 0.0).any()) {
     return NumericalIssue("non-positive eigenvalue omega^2 = " + std::to_string(pairs.lambda.minCoeff()) +
                           ": K is not positive definite");

@@ -17,7 +17,7 @@ enum class EigenSolverKind {
 };
 
 struct ModalOptions {
-  int num_modes = 0;         ///< Modes to keep; 0 takes WingStructure::modes.
+  int num_modes = 0;         ///< Modes to keep; 0 takes WingStructure::KeptModes(): the wing's modes plus each store's own (KeepStoresOwnModes), > 0 the lowest this many.
   double tolerance = 1e-10;  ///< Relative eigen-residual of the Lanczos solve.
   EigenSolverKind solver = EigenSolverKind::kAuto;
   Status Validate() const;

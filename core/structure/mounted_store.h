@@ -10,7 +10,10 @@
 
 #include <Eigen/Dense>
 
+#include <Eigen/Sparse>
+
 #include "core/structure/shape_functions.h"
+#include "core/structure/sparse_eigensolver.h"
 #include "core/structure/wing_structure.h"
 
 namespace aeromu::structure {
@@ -31,5 +34,20 @@ std::vector<std::pair<int, double>> MountRelativeDeflection(const WingStructure&
 /// first order in the damping for modes apart in frequency).
 Eigen::VectorXd MountDamping(const WingStructure& wing, const Eigen::VectorXd& node_y, const DofMap& dofs,
                              const Eigen::MatrixXd& Phi, const Eigen::VectorXd& omega);
+
+/// Makes the lowest `pairs` (M-normalised, ascending; WingStructure::KeptModes() of
+/// them) the wing's lowest `wing.modes` modes plus each store's own mode. The store's
+/// mode is the computed mode with the largest share of its strain energy in the mount,
+/// k (d^T phi)^2 / omega^2, once that share passes 1/4. A store whose mount is stiffer
+/// than the wing's next mode has no such mode among them: the count would let the wing's
+/// next mode in, one the store-free model does not keep, so that a store fitted to data
+/// could stand in for the model's modal truncation. For those stores the highest wing
+/// modes are dropped and the stores' relative DOFs, M-orthogonal to the modes kept, are
+/// solved on their own (Rayleigh-Ritz): the exact modes kept are eigenvectors, so the
+/// Ritz vectors decouple from them and leave them exact. docs/physical-effects.md,
+/// "Mounted store".
+void KeepStoresOwnModes(const WingStructure& wing, const Eigen::VectorXd& node_y, const DofMap& dofs,
+                        const Eigen::SparseMatrix<double>& K, const Eigen::SparseMatrix<double>& M,
+                        EigenPairs* pairs);
 
 }  // namespace aeromu::structure

@@ -110,6 +110,46 @@ TEST(MountedStore, StiffMountIsAPointMass) {
   EXPECT_GT(b->omega(5), a->omega(4));
 }
 
+// A mount stiffer than the wing's sixth mode: the kept set is the point-mass wing's
+// five modes, exact (to the mount's compliance, as above), and the store's own mode,
+// its relative DOF solved M-orthogonal to them, near the mount's frequency; not the
+// wing's sixth mode, which the store-free model does not keep. Against the dense
+// solution of the whole FE model (24 modes): the store's own mode, the 17th at 101.0 Hz,
+// is the one whose mount holds most of its strain energy (99 %); the Ritz value is
+// within 1 % of it (0.1 %: its vector lacks only the wing's reaction above mode 5).
+TEST(MountedStore, AStiffMountKeepsTheStoresOwnModeNotTheWingsNext) {
+  WingStructure mass = testing::KthLabWing(24, 5);
+  WingStructure store = mass;
+  mass.point_masses.push_back({1.5, 0.1, 0.01, 0.0});
+  store.mounted_stores.push_back({1.5, 0.1, 0.01, 100.0, 0.0});
+  auto a = ComputeModalModel(mass), b = ComputeModalModel(store);
+  WingStructure mass6 = mass;
+  mass6.modes = 6;
+  auto a6 = ComputeModalModel(mass6);
+  ASSERT_TRUE(a.ok() && b.ok() && a6.ok()) << b.status();
+  ASSERT_EQ(b->num_modes(), 6);
+  ASSERT_LT(a6->omega(5), 2.0 * std::numbers::pi * 100.0);  // the wing's sixth is below the mount
+  for (int j = 0; j < 5; ++j) EXPECT_NEAR(b->omega(j) / a->omega(j), 1.0, 1e-3) << j;
+  const double f_own = b->omega(5) / (2.0 * std::numbers::pi);
+  EXPECT_GT(f_own, 1.2 * a6->omega(5) / (2.0 * std::numbers::pi));
+  // The whole model's modes: the store's own is the one with the most mount strain energy.
+  const BeamModel beam = AssembleBeamModel(store);
+  auto all = ComputeModalModel(store, {.num_modes = 24, .solver = EigenSolverKind::kDense});
+  ASSERT_TRUE(all.ok()) << all.status();
+  const double k = MountStiffness(store.mounted_stores[0]);
+  int own = -1;
+  double most = 0.0;
+  for (int j = 0; j < all->num_modes(); ++j) {
+    double rel = 0.0;
+    for (const auto& [i, v] : MountRelativeDeflection(store, beam.node_y, beam.dofs, 0)) rel += v * all->Phi(i, j);
+    const double share = k * rel * rel / (all->omega(j) * all->omega(j));
+    if (share > most) most = share, own = j;
+  }
+  ASSERT_GT(most, 0.5);
+  EXPECT_GT(own, 5);
+  EXPECT_NEAR(f_own / (all->omega(own) / (2.0 * std::numbers::pi)), 1.0, 0.01);
+}
+
 // The mount damper's share of the modal damping (MountDamping, the diagonal of
 // Phi^T C Phi) against the exact damping ratios -Re(p) / |p| of the damped FE model
 // (state space of M q'' + C q' + K q = 0, C = c d d^T, dense), for a store below
