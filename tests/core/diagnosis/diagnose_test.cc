@@ -46,8 +46,13 @@ void ExpectWithinIntervals(const CandidateResult& c, const std::vector<double>& 
 }
 
 // The first flutter onset of `model` in the lifting-line theory, on `speeds`.
-double FlutterSpeed(const aeroelastic::WingModel& model, const std::vector<double>& speeds) {
-  auto ws = aeroelastic::BuildWingSystem(model, "", nullptr, {});
+// `min_speed_m_s` as `aeromu flutter` sets it (its lowest speed): the table then covers
+// 1.5 times the top mode's reduced frequency there, as the diagnosis's own build does.
+double FlutterSpeed(const aeroelastic::WingModel& model, const std::vector<double>& speeds,
+                    double min_speed_m_s = 0.0) {
+  aeroelastic::WingSystemOptions o;
+  o.min_speed_m_s = min_speed_m_s;
+  auto ws = aeroelastic::BuildWingSystem(model, "", nullptr, o);
   EXPECT_TRUE(ws.ok());
   auto pk = aeroelastic::SolvePk(ws->system, speeds);
   EXPECT_TRUE(pk.ok());
@@ -735,9 +740,11 @@ TEST(Diagnose, UnexplainedDataWriteTheBestFixWhenTheHeldOutSpeedAndTheFlutterPoi
   EXPECT_LE(best.flutter_evidence, it->flutter_evidence);
   EXPECT_GT(r->updated_model.structure.point_masses.size() + r->updated_model.structure.mounted_stores.size(), masses);
   EXPECT_LT(r->held_out_chi2.after, r->held_out_chi2.before);
-  // `aeromu flutter` of the written model reproduces "after", and it is the closer one.
+  // `aeromu flutter` of the written model reproduces "after", and it is the closer one. From
+  // the data's lowest speed (6 m/s), as the diagnosis builds it: a stiff store's own mode,
+  // far above the band, sets the table's reduced-frequency range at that speed.
   ASSERT_TRUE(r->flutter_before.found && r->flutter_after.found);
-  EXPECT_NEAR(FlutterSpeed(r->updated_model, o.flutter_speeds_m_s), r->flutter_after.speed_m_s, 1e-9);
+  EXPECT_NEAR(FlutterSpeed(r->updated_model, o.flutter_speeds_m_s, 6.0), r->flutter_after.speed_m_s, 1e-9);
   EXPECT_LT(std::abs(r->flutter_after.speed_m_s - v_truth), std::abs(r->flutter_before.speed_m_s - v_truth))
       << "truth " << v_truth << ", before " << r->flutter_before.speed_m_s << ", after " << r->flutter_after.speed_m_s;
 }
