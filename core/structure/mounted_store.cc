@@ -33,14 +33,20 @@ std::vector<std::pair<int, double>> MountRelativeDeflection(const WingStructure&
   return d;
 }
 
+Eigen::RowVectorXd MountModalDeflection(const WingStructure& wing, const Eigen::VectorXd& node_y, const DofMap& dofs,
+                                        int s, const Eigen::MatrixXd& Phi) {
+  Eigen::RowVectorXd rel = Eigen::RowVectorXd::Zero(Phi.cols());
+  for (const auto& [i, v] : MountRelativeDeflection(wing, node_y, dofs, s)) rel += v * Phi.row(i);
+  return rel;
+}
+
 Eigen::VectorXd MountDamping(const WingStructure& wing, const Eigen::VectorXd& node_y, const DofMap& dofs,
                              const Eigen::MatrixXd& Phi, const Eigen::VectorXd& omega) {
   Eigen::VectorXd zeta = Eigen::VectorXd::Zero(Phi.cols());
   for (int s = 0; s < static_cast<int>(wing.mounted_stores.size()); ++s) {
     const double c = MountDampingCoefficient(wing.mounted_stores[static_cast<std::size_t>(s)]);
     if (c == 0.0) continue;
-    Eigen::RowVectorXd rel = Eigen::RowVectorXd::Zero(Phi.cols());
-    for (const auto& [i, v] : MountRelativeDeflection(wing, node_y, dofs, s)) rel += v * Phi.row(i);
+    const Eigen::RowVectorXd rel = MountModalDeflection(wing, node_y, dofs, s, Phi);
     zeta += (c * rel.array().square().transpose() / (2.0 * omega.array())).matrix();
   }
   return zeta;
@@ -52,12 +58,11 @@ void KeepStoresOwnModes(const WingStructure& wing, const Eigen::VectorXd& node_y
   const int stores = static_cast<int>(wing.mounted_stores.size());
   const int p = static_cast<int>(pairs->lambda.size());
   if (stores == 0 || p != wing.KeptModes()) return;
-  std::vector<int> own(static_cast<std::size_t>(stores), -1);
   std::vector<bool> claimed(static_cast<std::size_t>(p), false);
+  std::vector<int> missing;  // the stores without their own mode among the pairs
   for (int s = 0; s < stores; ++s) {
     const double k = MountStiffness(wing.mounted_stores[static_cast<std::size_t>(s)]);
-    Eigen::RowVectorXd rel = Eigen::RowVectorXd::Zero(p);
-    for (const auto& [i, v] : MountRelativeDeflection(wing, node_y, dofs, s)) rel += v * pairs->vectors.row(i);
+    const Eigen::RowVectorXd rel = MountModalDeflection(wing, node_y, dofs, s, pairs->vectors);
     int best = -1;
     double best_share = 0.25;
     for (int j = 0; j < p; ++j) {
@@ -67,14 +72,11 @@ void KeepStoresOwnModes(const WingStructure& wing, const Eigen::VectorXd& node_y
         best_share = share;
       }
     }
-    if (best >= 0) {
+    if (best >= 0)
       claimed[static_cast<std::size_t>(best)] = true;
-      own[static_cast<std::size_t>(s)] = best;
-    }
+    else
+      missing.push_back(s);
   }
-  std::vector<int> missing;
-  for (int s = 0; s < stores; ++s)
-    if (own[static_cast<std::size_t>(s)] < 0) missing.push_back(s);
   if (missing.empty()) return;
   // Keep every store's own mode and the lowest wing.modes others.
   std::vector<int> kept;

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include <Eigen/Dense>
-
 #include <Eigen/Sparse>
 
 #include "core/structure/shape_functions.h"
@@ -27,6 +26,10 @@ double MountDampingCoefficient(const MountedStore& store);
 /// (free DOF index, coefficient) pairs with z_s - z_a = sum d_i q_i.
 std::vector<std::pair<int, double>> MountRelativeDeflection(const WingStructure& wing, const Eigen::VectorXd& node_y,
                                                             const DofMap& dofs, int s);
+
+/// Each mode's mount deflection z_s - z_a of store `s`, d^T Phi (a row, one per column of Phi).
+Eigen::RowVectorXd MountModalDeflection(const WingStructure& wing, const Eigen::VectorXd& node_y, const DofMap& dofs,
+                                        int s, const Eigen::MatrixXd& Phi);
 
 /// The mount dampers' share of each mode's damping ratio, c (d^T phi_j)^2 / (2 omega_j)
 /// for mass-normalised phi_j: the diagonal of Phi^T C Phi over 2 omega (the classical

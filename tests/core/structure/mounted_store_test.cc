@@ -137,13 +137,15 @@ TEST(MountedStore, AStiffMountKeepsTheStoresOwnModeNotTheWingsNext) {
   auto all = ComputeModalModel(store, {.num_modes = 24, .solver = EigenSolverKind::kDense});
   ASSERT_TRUE(all.ok()) << all.status();
   const double k = MountStiffness(store.mounted_stores[0]);
+  const Eigen::RowVectorXd rel = MountModalDeflection(store, beam.node_y, beam.dofs, 0, all->Phi);
   int own = -1;
   double most = 0.0;
   for (int j = 0; j < all->num_modes(); ++j) {
-    double rel = 0.0;
-    for (const auto& [i, v] : MountRelativeDeflection(store, beam.node_y, beam.dofs, 0)) rel += v * all->Phi(i, j);
-    const double share = k * rel * rel / (all->omega(j) * all->omega(j));
-    if (share > most) most = share, own = j;
+    const double share = k * rel(j) * rel(j) / (all->omega(j) * all->omega(j));
+    if (share > most) {
+      most = share;
+      own = j;
+    }
   }
   ASSERT_GT(most, 0.5);
   EXPECT_GT(own, 5);
