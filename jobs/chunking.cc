@@ -38,6 +38,32 @@ std::vector<std::pair<std::size_t, std::size_t>> ChunkRanges(std::size_t n, std:
   return out;
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> CostRanges(const std::vector<double>& cost, std::size_t chunks) {
+  const std::size_t n = cost.size();
+  chunks = std::max<std::size_t>(1, std::min(chunks, n));
+  double total = 0.0;
+  for (double c : cost) total += std::max(c, 0.0);
+  const double share = total / static_cast<double>(chunks);
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  std::size_t begin = 0;
+  double load = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double c = std::max(cost[i], 0.0);
+    // Close the range before a point that would overfill it, or wherever the chunks left
+    // can hold each point left alone (the light tail then evens out the workers' ends);
+    // the last takes the rest.
+    const std::size_t left = chunks - out.size() - 1;  // chunks after this one
+    if (i > begin && left > 0 && (load + c > share || n - i <= left)) {
+      out.emplace_back(begin, i);
+      begin = i;
+      load = 0.0;
+    }
+    load += c;
+  }
+  if (begin < n) out.emplace_back(begin, n);
+  return out;
+}
+
 std::vector<std::vector<std::size_t>> CostBalancedChunks(const std::vector<double>& cost, std::size_t chunks) {
   const std::size_t n = cost.size();
   chunks = std::max<std::size_t>(1, std::min(chunks, n));

@@ -38,6 +38,12 @@ std::vector<JobRequest> SplitJob(const JobRequest& request, int max_chunks);
 /// [begin, end) of `chunks` contiguous, as even as possible ranges of `n` points.
 std::vector<std::pair<std::size_t, std::size_t>> ChunkRanges(std::size_t n, std::size_t chunks);
 
+/// [begin, end) of at most `chunks` contiguous ranges of the points of `cost`, each
+/// closed before it would pass the mean share (a point at least that costly alone) or
+/// where the chunks left can take the points left one each: given the points costliest
+/// first, the costliest run alone and first.
+std::vector<std::pair<std::size_t, std::size_t>> CostRanges(const std::vector<double>& cost, std::size_t chunks);
+
 /// At most `chunks` non-empty groups of the indices of `cost` of about equal total cost
 /// (longest first onto the lightest group; LPT, within 4/3 of the best), each group in
 /// ascending index order, the heaviest group first (ties: by the first index).

@@ -187,9 +187,22 @@ class DiagnoseJob final : public PreparedJob {
   DiagnoseJob(diagnosis::DiagnosisSetup setup, diagnosis::FitResult none, diagnosis::DiagnosisOptions o,
               bool fits_only)
       : setup_(std::move(setup)), none_(FitJson(none)), none_fit_(std::move(none)), o_(std::move(o)),
-        fits_only_(fits_only) {}
+        fits_only_(fits_only) {
+    // The costliest fits first, each alone in its range (CostRanges), so that the workers
+    // end together: in request order the store's fit, 3.6 s of the benchmark's 11 s,
+    // started last (docs/benchmarks.md). The conclusion puts the fits back in order.
+    for (std::size_t i = 0; i < o_.candidates.size(); ++i) order_.push_back(i);
+    std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+      return diagnosis::RelativeFitCost(o_.candidates[a]) > diagnosis::RelativeFitCost(o_.candidates[b]);
+    });
+  }
 
   std::size_t points() const override { return o_.candidates.size(); }
+  std::vector<double> PointCosts() const override {
+    std::vector<double> cost;
+    for (std::size_t i : order_) cost.push_back(diagnosis::RelativeFitCost(o_.candidates[i]));
+    return cost;
+  }
   // Re and im of every data point, at least "0," each, per FRF in the document.
   std::size_t MinResultBytes() const override {
     const std::size_t frfs = fits_only_ ? points() + 1 : 4;
@@ -201,9 +214,10 @@ class DiagnoseJob final : public PreparedJob {
     json fits = json::array();
     std::vector<diagnosis::FailedFit> failed;
     for (std::size_t i = begin; i < end; ++i) {
-      if (stop.stop_requested()) return Cancelled("cancelled at candidate " + std::to_string(i));
+      const std::size_t c = order_[i];  // point i: the i-th costliest candidate
+      if (stop.stop_requested()) return Cancelled("cancelled at candidate " + std::to_string(c));
       // One candidate per call: the executor's workers spread the candidates.
-      diagnosis::SingleFits one = diagnosis::FitSingles(setup_, none_fit_, o_, i, i + 1);
+      diagnosis::SingleFits one = diagnosis::FitSingles(setup_, none_fit_, o_, c, c + 1);
       for (const diagnosis::FitResult& f : one.fits) fits.push_back(FitJson(f));
       failed.insert(failed.end(), one.failed.begin(), one.failed.end());
       if (on_point) on_point(i + 1 - begin);
@@ -223,6 +237,7 @@ class DiagnoseJob final : public PreparedJob {
   const diagnosis::FitResult none_fit_;
   const diagnosis::DiagnosisOptions o_;  // parallel_for empty: a range runs on its worker
   const bool fits_only_;
+  std::vector<std::size_t> order_;  // point -> candidate index, costliest first
 };
 
 StatusOr<std::unique_ptr<const PreparedJob>> PrepareDiagnose(const JobRequest& r, aero::AeroTableCache*) {
@@ -312,6 +327,7 @@ StatusOr<diagnosis::DiagnosisOptions> DiagnosisOptionsFor(const JobRequest& r) {
   o.data.averages = s.averages;
   o.data.holdout_speeds_m_s = s.holdout_speeds_m_s;
   if (r.theory) o.forward.theory = r.theory;  // else the diagnosis's own default (the lattice)
+  o.forward.table_parallel_for = TableParallelFor();  // fresh threads: it nests
   o.forward.hann_window = s.hann_window;
   AEROMU_ASSIGN_OR_RETURN(o.fit.aero_correction, ParseAeroCorrection(s.aero_correction));
   o.fit.aero_correction_degree = s.aero_correction_degree;

@@ -247,7 +247,10 @@ void Executor::Start(const std::shared_ptr<Job>& job) {
       std::erase(active_, job);
     } else {
       job->prepared = std::move(prepared).value();
-      job->ranges = ChunkRanges(job->prepared->points(), ChunksFor(*job, job->prepared->points()));
+      const std::size_t points = job->prepared->points();
+      const std::vector<double> costs = job->prepared->PointCosts();
+      job->ranges = !costs.empty() && costs.size() == points ? CostRanges(costs, ChunksFor(*job, points))
+                                           : ChunkRanges(points, ChunksFor(*job, points));
       job->docs.assign(job->ranges.size(), json());
       job->range_points.assign(job->ranges.size(), 0);
       job->next = 1;  // chunk 0 runs on this worker

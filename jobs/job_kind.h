@@ -37,6 +37,10 @@ class PreparedJob {
   /// Points in result order (frequencies, speeds x frequencies, measured
   /// points of the selected sensors); 1 for a kind that runs whole.
   virtual std::size_t points() const = 0;
+  /// Each point's relative cost, in point order, for a kind whose points cost very
+  /// differently (diagnose: one candidate's fit, the costliest first); the executor
+  /// then cuts its ranges by cost (CostRanges). Empty: about equal (ChunkRanges).
+  virtual std::vector<double> PointCosts() const { return {}; }
   /// A lower bound on the printed result document [bytes]: the point list with
   /// every number one digit long. 0 for kinds without a point list.
   virtual std::size_t MinResultBytes() const { return 0; }

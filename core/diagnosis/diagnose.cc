@@ -221,6 +221,48 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     return std::log(std::max((f.chi2_train + f.chi2_holdout) / n_all, o.chi2_floor)) + f.n_params * o.param_penalty +
            Threshold(o, f.hypothesis);
   };
+  std::vector<double> speeds = o.flutter_speeds_m_s;
+  if (speeds.empty()) {
+    // 157 speeds whatever the tunnel's scale (every 0.25 m/s from 3 to 42 m/s for 6-14 m/s data).
+    const double u0 = 0.5 * d.speeds_m_s.front(), u1 = 3.0 * d.speeds_m_s.back();
+    for (int i = 0; i <= 156; ++i) speeds.push_back(u0 + (u1 - u0) * i / 156.0);
+  }
+  // A model's flutter point on `speeds`: its table must reach their lowest speed, below the
+  // data's (a model with a stiff mounted store keeps a higher wing mode, whose k at half the
+  // lowest tunnel speed is past the data's table: the p-k refused it and its flutter point
+  // was taken as none in range, 50 of the sealed s2027 cases' store fits).
+  auto flutter_of_model = [&](const aeroelastic::WingModel& m) {
+    StatusOr<aeroelastic::WingSystem> ws = fm.Build(m, *std::min_element(speeds.begin(), speeds.end()));
+    if (ws.ok()) return Flutter(ws->system, speeds);
+    FlutterPoint none;
+    none.error = "the model's build failed: " + ws.status().message();
+    return none;
+  };
+  // What the nominal model alone decides depends on no fit, so it runs beside the pair
+  // fits (on the benchmark's data it was the conclusion's longest serial step): its
+  // flutter point (the written model's table then finds the lattice's factors cached,
+  // dlm/lattice_cache.h), its alpha_required, and WHERE by mu_val per block group (its
+  // points need the nominal FRF at the lines).
+  AEROMU_RETURN_IF_ERROR(fm.Predict(nominal, {}, all, &res.model_before, false));
+  std::vector<UncertaintyGroup> groups;
+  std::vector<robust::MeasuredFrf> group_points;
+  if (o.mu_val_points_per_cell > 0) {
+    groups = UncertaintyGroups(nominal, NumCirculationTerms(fm.nominal()));
+    group_points = LocalisationPoints(d, res.model_before, windowed, o.mu_val_points_per_cell);
+  }
+  const robust::MuValOptions group_options = LocalisationOptions(
+      d.noise_source == "coherence" ? d.averages : 0, static_cast<int>(d.points.size()));
+  std::vector<MuValGroup> tested(groups.size());
+  std::optional<FlutterPoint> nominal_flutter;
+  std::optional<double> alpha_before;
+  const int nominal_tasks = 2 + static_cast<int>(groups.size());
+  auto nominal_task = [&](int t) {
+    switch (t) {
+      case 0: nominal_flutter = flutter_of_model(fm.nominal()); break;
+      case 1: alpha_before = AlphaRequired(nominal, fm.nominal(), d, o.alpha_points); break;
+      default: tested[t - 2] = TestGroup(nominal, groups[t - 2], group_points, group_options);
+    }
+  };
   // Pairs of the best single with the runners-up that are not its FRF twin and with the
   // score test's partner, started from the singles' values.
   std::map<std::string, PartnerScore> partner_scores;  // the score test's, per partner
@@ -304,7 +346,8 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
       }
     }
     std::vector<StatusOr<FitResult>> pf(pairs.size(), Status(StatusCode::kInternal, "not run"));
-    ForEach(o.parallel_for, static_cast<int>(pairs.size()), [&](int i) {
+    ForEach(o.parallel_for, static_cast<int>(pairs.size()) + nominal_tasks, [&](int i) {
+      if (i >= static_cast<int>(pairs.size())) return nominal_task(i - static_cast<int>(pairs.size()));
       const FitResult& a = done[pairs[i].first];
       const FitResult& b = done[pairs[i].second];
       // From the better single's nuisance: with the partner at its null that start is
@@ -397,33 +440,17 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
     for (std::size_t i = 0; i < refit.size(); ++i)
       if (rf[i].ok() && Objective(*rf[i]) < Objective(done[refit[i]->single])) done[refit[i]->single] = std::move(*rf[i]);
   }
-  std::vector<double> speeds = o.flutter_speeds_m_s;
-  if (speeds.empty()) {
-    // 157 speeds whatever the tunnel's scale (every 0.25 m/s from 3 to 42 m/s for 6-14 m/s data).
-    const double u0 = 0.5 * d.speeds_m_s.front(), u1 = 3.0 * d.speeds_m_s.back();
-    for (int i = 0; i <= 156; ++i) speeds.push_back(u0 + (u1 - u0) * i / 156.0);
-  }
   // A measured flutter point scores every hypothesis's written model on its flutter speed
   // (a Gaussian in ln V, in the units of s: kappa s is a log-likelihood).
   // The written models' flutter points are kept for "before" and "after" below.
   std::vector<double> flutter_term(done.size(), 0.0), flutter_speed(done.size(), 0.0);
   std::vector<std::optional<FlutterPoint>> flutter_of(done.size());
-  // A model's flutter point on `speeds`: its table must reach their lowest speed, below the
-  // data's (a model with a stiff mounted store keeps a higher wing mode, whose k at half the
-  // lowest tunnel speed is past the data's table: the p-k refused it and its flutter point
-  // was taken as none in range, 50 of the sealed s2027 cases' store fits).
-  auto flutter_of_model = [&](const aeroelastic::WingModel& m) {
-    StatusOr<aeroelastic::WingSystem> ws = fm.Build(m, *std::min_element(speeds.begin(), speeds.end()));
-    if (ws.ok()) return Flutter(ws->system, speeds);
-    FlutterPoint none;
-    none.error = "the model's build failed: " + ws.status().message();
-    return none;
-  };
+  flutter_of[0] = nominal_flutter;
   if (o.measured_flutter && o.flutter_speed_sigma > 0.0) {
     ForEach(o.parallel_for, static_cast<int>(done.size()), [&](int i) {
       flutter_speed[i] = std::nan("");
       if (i == 0) {
-        flutter_of[0] = flutter_of_model(fm.nominal());
+        if (!flutter_of[0]) flutter_of[0] = flutter_of_model(fm.nominal());
       } else {
         StatusOr<aeroelastic::WingModel> m = fm.ModelWith(done[i].hypothesis, done[i].values);
         if (!m.ok()) {
@@ -605,7 +632,6 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   // HOW FAR: the written model exactly (rebuilt), its FRF at the lines.
   AEROMU_ASSIGN_OR_RETURN(const aeroelastic::WingSystem after, fm.Build(updated));
   const std::size_t written = unexplained && !partial_fix ? 0 : static_cast<std::size_t>(rank[0]);  // `updated`'s
-  AEROMU_RETURN_IF_ERROR(fm.Predict(nominal, {}, all, &res.model_before, false));
   AEROMU_RETURN_IF_ERROR(fm.Predict(after.system, {}, all, &res.model_after, false));
   res.fit_before = done[0].prediction;
   res.fit_after = done[written].prediction;
@@ -617,28 +643,16 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   std::vector<std::complex<double>> wa;
   AEROMU_RETURN_IF_ERROR(fm.Predict(after.system, {}, all, &wa));
   res.held_out_chi2_windowed = {Metrics(d, windowed).chi2, Metrics(d, wa).chi2};
-  // WHERE by mu_val per block group (the nominal model; its points need the FRF at the lines).
-  std::vector<UncertaintyGroup> groups;
-  std::vector<robust::MeasuredFrf> group_points;
-  if (o.mu_val_points_per_cell > 0) {
-    groups = UncertaintyGroups(nominal, NumCirculationTerms(fm.nominal()));
-    group_points = LocalisationPoints(d, res.model_before, windowed, o.mu_val_points_per_cell);
-  }
-  const robust::MuValOptions group_options = LocalisationOptions(
-      d.noise_source == "coherence" ? d.averages : 0, static_cast<int>(d.points.size()));
-  std::vector<MuValGroup> tested(groups.size());
-  // The four before/after figures and the groups are independent: on the fits' workers.
-  std::optional<double> ab, aa;
-  ForEach(o.parallel_for, 4 + static_cast<int>(groups.size()), [&](int i) {
-    switch (i) {
-      case 0: res.flutter_before = flutter_of[0] ? *flutter_of[0] : flutter_of_model(fm.nominal()); break;
-      case 1: res.flutter_after = flutter_of[written] ? *flutter_of[written] : flutter_of_model(updated); break;
-      case 2: ab = AlphaRequired(nominal, fm.nominal(), d, o.alpha_points); break;
-      case 3: aa = AlphaRequired(after.system, updated, d, o.alpha_points); break;
-      default: tested[i - 4] = TestGroup(nominal, groups[i - 4], group_points, group_options);
-    }
+  // The written model's two figures, on the fits' workers (the nominal's ran beside the pairs).
+  res.flutter_before = flutter_of[0] ? *flutter_of[0] : flutter_of_model(fm.nominal());
+  std::optional<double> alpha_after;
+  ForEach(o.parallel_for, 2, [&](int i) {
+    if (i == 0)
+      res.flutter_after = flutter_of[written] ? *flutter_of[written] : flutter_of_model(updated);
+    else
+      alpha_after = AlphaRequired(after.system, updated, d, o.alpha_points);
   });
-  if (ab && aa) res.alpha_required = BeforeAfter{*ab, *aa};
+  if (alpha_before && alpha_after) res.alpha_required = BeforeAfter{*alpha_before, *alpha_after};
   res.mu_val_groups.points = static_cast<int>(group_points.size());
   res.mu_val_groups.groups = std::move(tested);
   return res;

@@ -73,6 +73,7 @@ StatusOr<ForwardModel> ForwardModel::Create(const aeroelastic::WingModel& nomina
   fm.build_options_.theory = options.theory;
   fm.build_options_.min_speed_m_s = data.speeds_m_s.front();
   fm.build_options_.max_omega = 2.0 * std::numbers::pi * f_max * 1.1;
+  fm.build_options_.parallel_for = options.table_parallel_for;
   if (options.nominal_table) {
     AEROMU_ASSIGN_OR_RETURN(aeroelastic::WingSystem ws, fm.Build(fm.nominal_));
     fm.base_ = std::make_shared<const aeroelastic::WingSystem>(std::move(ws));

@@ -44,6 +44,11 @@ struct ForwardOptions {
   /// p-k start): WHERE, the flutter points and the before/after figures need it; the
   /// candidate fits alone (a server's chunk) do not.
   bool nominal_table = true;
+  /// Spreads the builds of the models' own tables (the nominal model's and those of the
+  /// flutter points: ForwardModel::Build; a fit's rebuilds run on the fit's worker).
+  /// It is called from inside DiagnosisOptions::parallel_for's bodies, so it must
+  /// allow nesting. Empty: serial.
+  aero::ParallelFor table_parallel_for;
 };
 
 /// A smooth-in-k correction of the nominal aerodynamics, a nuisance inside every

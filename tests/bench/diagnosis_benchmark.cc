@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -68,8 +69,10 @@ void BM_Diagnose(benchmark::State& state) {
   o.data.holdout_speeds_m_s = {14.0};
   o.forward.hann_window = false;
   const int threads = static_cast<int>(state.range(0));
-  if (threads > 1)
+  if (threads > 1) {
     o.parallel_for = ThreadPool(threads);
+    o.forward.table_parallel_for = ThreadPool(threads);  // fresh threads per call: it nests
+  }
   for (auto _ : state) {
     auto r = diagnosis::Diagnose(m, Data(), o);
     if (!r.ok() || r->effects.empty() || r->effects[0] != "sensor_delay") state.SkipWithError("wrong diagnosis");
@@ -135,11 +138,20 @@ void BM_DiagnoseConclusion(benchmark::State& state) {
   }();
   if (fits.size() != o.candidates.size() + 1) return state.SkipWithError("a fit failed");
   const int threads = static_cast<int>(state.range(0));
-  if (threads > 1)
+  // On threads, the models' own tables too, as a job's conclusion builds them
+  // (jobs/diagnose_jobs.cc); its setup then spreads them (not timed).
+  std::optional<StatusOr<diagnosis::DiagnosisSetup>> spread;
+  if (threads > 1) {
     o.parallel_for = ThreadPool(threads);
+    diagnosis::DiagnosisOptions so = StageOptions();
+    so.forward.table_parallel_for = ThreadPool(threads);
+    spread = diagnosis::SetUpDiagnosis(Kth(), Data(), so);
+    if (!spread->ok()) return state.SkipWithError(spread->status().message().c_str());
+  }
+  const diagnosis::DiagnosisSetup& on = spread ? **spread : *setup;
   o.unexplained_pairs = static_cast<int>(state.range(1));
   for (auto _ : state) {
-    auto r = diagnosis::ConcludeDiagnosis(*setup, fits, o);
+    auto r = diagnosis::ConcludeDiagnosis(on, fits, o);
     if (!r.ok() || r->effects.empty() || r->effects[0] != "sensor_delay") return state.SkipWithError("wrong diagnosis");
     state.counters["hypotheses"] = static_cast<double>(r->hypotheses.size());
   }

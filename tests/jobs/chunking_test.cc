@@ -59,6 +59,24 @@ TEST(Chunking, CostBalancedChunksSpreadTheCost) {
   EXPECT_TRUE(CostBalancedChunks({}, 3).empty());
 }
 
+// Contiguous ranges over points given costliest first (a diagnose job's candidates):
+// the costly ones alone and first, the light tail alone where chunks are left, at most
+// `chunks` ranges that cover every point once, in order.
+TEST(Chunking, CostRangesPutTheCostliestAloneAndFirst) {
+  // RelativeFitCost of the nine candidates, costliest first; 8 chunks (2 workers x 4).
+  const std::vector<double> cost = {2.9, 2.26, 1.0, 0.86, 0.51, 0.35, 0.27, 0.26, 0.14};
+  using R = std::vector<std::pair<std::size_t, std::size_t>>;
+  // Share 1.07: 0.51 + 0.35 stay below it; the last three alone in the chunks left.
+  EXPECT_EQ(CostRanges(cost, 8), (R{{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 6}, {6, 7}, {7, 8}, {8, 9}}));
+  // Three chunks: share 2.85; 2.9 alone, 2.26 + 1.0 passes it, the last takes the rest.
+  EXPECT_EQ(CostRanges(cost, 3), (R{{0, 1}, {1, 2}, {2, 9}}));
+  // Equal costs: as even as ChunkRanges, the remainder in the last range.
+  EXPECT_EQ(CostRanges(std::vector<double>(5, 1.0), 2), (R{{0, 2}, {2, 5}}));
+  EXPECT_EQ(CostRanges({1.0, 2.0}, 0), (R{{0, 2}}));
+  EXPECT_EQ(CostRanges({3.0}, 4), (R{{0, 1}}));
+  EXPECT_TRUE(CostRanges({}, 3).empty());
+}
+
 TEST(Chunking, SplitFrfMergesToTheWholeResultBitForBit) {
   JobRequest r = KthJob(JobKind::kFrf);
   r.theory = aero::Theory::kStrip;
