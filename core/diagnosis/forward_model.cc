@@ -6,6 +6,7 @@
 
 #include "core/aeroelastic/frequency_response.h"
 #include "core/aero/aero_table.h"
+#include "core/common/pivoted_lu.h"
 #include "core/aero/lifting_line_operator_cache.h"
 #include "core/aero/strip_theory.h"
 #include "core/aeroelastic/tunnel_blockage.h"
@@ -278,7 +279,7 @@ Status ForwardModel::Predict(const aeroelastic::AeroelasticSystem& system, const
       const Eigen::MatrixXcd Cc = C.cast<std::complex<double>>();
       const Eigen::VectorXcd fc = s.f.cast<std::complex<double>>();
       Eigen::MatrixXcd Q(M, M);
-      Eigen::PartialPivLU<Eigen::MatrixXcd> lu(M);
+      PivotedLu lu(M);  // PartialPivLU without its rcond norm (pivoted_lu.h)
       Eigen::VectorXcd rhs(M), eta(M), y(C.rows()), out_factor(C.rows());
       Eigen::MatrixXcd Qi(M, M), deta(M, Mn + n_corr);  // every column set at every point
       // Per fine point, d y / d nuisance (sensors x columns), if asked for.
@@ -308,8 +309,8 @@ Status ForwardModel::Predict(const aeroelastic::AeroelasticSystem& system, const
         }
         for (int m = 0; m < M; ++m)
           Q(m, m) += -w * w + s.Omega(m) * s.Omega(m) + std::complex<double>(0.0, 2.0 * zeta(m) * s.Omega(m) * w);
-        lu.compute(Q);
-        eta = lu.solve(rhs);
+        lu.Compute(Q);
+        lu.Solve(rhs, &eta);
         const std::complex<double> in = s.InputFactor(w);
         y.noalias() = Cc * eta;
         for (Eigen::Index r = 0; r < C.rows(); ++r) {
@@ -318,7 +319,7 @@ Status ForwardModel::Predict(const aeroelastic::AeroelasticSystem& system, const
         }
         if (d_nuisance) {
           // Columns of d eta: frequency factors, then the correction's (Re, Im) pairs.
-          Qi = lu.inverse();
+          lu.Inverse(&Qi);
           for (int m = 0; m < M; ++m) {
             const double phi = scaled ? omega_factors(m) : 1.0;
             const std::complex<double> dQ(2.0 * s.Omega(m) * s.Omega(m) / phi, 2.0 * zeta(m) * s.Omega(m) * w / phi);

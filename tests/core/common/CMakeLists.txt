@@ -3,3 +3,4 @@ aeromu_test(NAME scalar_search_test SOURCES scalar_search_test.cc DEPS aeromu::c
 aeromu_test(NAME quasi_newton_test SOURCES quasi_newton_test.cc DEPS aeromu::common)
 aeromu_test(NAME format_test SOURCES format_test.cc DEPS aeromu::common)
 aeromu_test(NAME decimal_test SOURCES decimal_test.cc DEPS aeromu::common)
+aeromu_test(NAME pivoted_lu_test SOURCES pivoted_lu_test.cc DEPS aeromu::common)
