@@ -4,6 +4,7 @@
 // split into chunks whose documents travel as text and are concluded by the
 // merging side; the result's detail gives back the DiagnosisResult; bad
 // requests are refused naming the field and the value.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -23,6 +24,7 @@
 #include "jobs/diagnose_document.h"
 #include "jobs/diagnose_jobs.h"
 #include "jobs/executor.h"
+#include "jobs/job_kind.h"
 #include "jobs/run_job.h"
 #include "tests/common/diagnose_case.h"
 
@@ -128,6 +130,29 @@ TEST(DiagnoseJob, OnTheExecutorsWorkersIsTheDirectDiagnosis) {
   EXPECT_EQ(Printed(*doc), DirectJson());
   EXPECT_EQ(ex.stats().prepared, 1u);  // set up and `none` fitted once
   EXPECT_EQ(ex.stats().chunks_run, 3u);
+}
+
+// A prepared diagnose job lists its candidates costliest first (RelativeFitCost), so
+// that the executor's cost ranges (CostRanges) start the costliest fit first and alone;
+// the request's order comes back in the conclusion (the test above).
+TEST(DiagnoseJob, ItsPointsAreTheCandidatesCostliestFirst) {
+  JobRequest r = testing::SmallDiagnosisRequest();  // actuator, sensor_delay, structural_damping
+  r.diagnosis.fits_only = true;                     // the fits alone: no nominal table
+  const StatusOr<const JobKindSpec*> spec = FindKind(JobKind::kDiagnose);
+  ASSERT_TRUE(spec.ok());
+  StatusOr<std::unique_ptr<const PreparedJob>> job = (*spec)->prepare(r, nullptr);
+  ASSERT_TRUE(job.ok()) << job.status();
+  using diagnosis::Effect;
+  const std::vector<double> want = {diagnosis::RelativeFitCost(Effect::kStructuralDamping),
+                                    diagnosis::RelativeFitCost(Effect::kActuator),
+                                    diagnosis::RelativeFitCost(Effect::kSensorDelay)};
+  EXPECT_EQ((*job)->PointCosts(), want);
+  ASSERT_TRUE(std::is_sorted(want.rbegin(), want.rend()));
+  const StatusOr<json> first = (*job)->Run(0, 1, std::stop_token{}, {});
+  ASSERT_TRUE(first.ok()) << first.status();
+  ASSERT_EQ((*first)["fits"].size(), 1u);
+  EXPECT_EQ((*first)["fits"][0]["effects"], json::array({"structural_damping"}));
+  EXPECT_EQ(CostRanges((*job)->PointCosts(), 3).front(), (std::pair<std::size_t, std::size_t>{0, 1}));
 }
 
 TEST(DiagnoseJob, CancelledBetweenCandidatesEndsCancelledAndProgressCountsCandidates) {
