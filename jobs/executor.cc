@@ -249,8 +249,8 @@ void Executor::Start(const std::shared_ptr<Job>& job) {
       job->prepared = std::move(prepared).value();
       const std::size_t points = job->prepared->points();
       const std::vector<double> costs = job->prepared->PointCosts();
-      job->ranges = !costs.empty() && costs.size() == points ? CostRanges(costs, ChunksFor(*job, points))
-                                           : ChunkRanges(points, ChunksFor(*job, points));
+      const std::size_t chunks = ChunksFor(*job, points);
+      job->ranges = !costs.empty() && costs.size() == points ? CostRanges(costs, chunks) : ChunkRanges(points, chunks);
       job->docs.assign(job->ranges.size(), json());
       job->range_points.assign(job->ranges.size(), 0);
       job->next = 1;  // chunk 0 runs on this worker
