@@ -187,15 +187,7 @@ class DiagnoseJob final : public PreparedJob {
   DiagnoseJob(diagnosis::DiagnosisSetup setup, diagnosis::FitResult none, diagnosis::DiagnosisOptions o,
               bool fits_only)
       : setup_(std::move(setup)), none_(FitJson(none)), none_fit_(std::move(none)), o_(std::move(o)),
-        fits_only_(fits_only) {
-    // The costliest fits first, each alone in its range (CostRanges), so that the workers
-    // end together: in request order the store's fit, 3.6 s of the benchmark's 11 s,
-    // started last (docs/benchmarks.md). The conclusion puts the fits back in order.
-    for (std::size_t i = 0; i < o_.candidates.size(); ++i) order_.push_back(i);
-    std::stable_sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
-      return diagnosis::RelativeFitCost(o_.candidates[a]) > diagnosis::RelativeFitCost(o_.candidates[b]);
-    });
-  }
+        fits_only_(fits_only), order_(diagnosis::CostliestFirst(o_.candidates)) {}
 
   std::size_t points() const override { return o_.candidates.size(); }
   std::vector<double> PointCosts() const override {
@@ -237,7 +229,11 @@ class DiagnoseJob final : public PreparedJob {
   const diagnosis::FitResult none_fit_;
   const diagnosis::DiagnosisOptions o_;  // parallel_for empty: a range runs on its worker
   const bool fits_only_;
-  std::vector<std::size_t> order_;  // point -> candidate index, costliest first
+  // Point -> candidate index, costliest first, so that the executor's cost ranges
+  // (CostRanges) start the costliest fit first and alone: in request order the store's
+  // fit, 3.6 s of the benchmark's 11 s, started last (docs/benchmarks.md). The
+  // conclusion puts the fits back in order.
+  const std::vector<std::size_t> order_;
 };
 
 StatusOr<std::unique_ptr<const PreparedJob>> PrepareDiagnose(const JobRequest& r, aero::AeroTableCache*) {

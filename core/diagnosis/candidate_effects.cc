@@ -169,6 +169,15 @@ double RelativeFitCost(Effect e) {
   return 1.0;
 }
 
+std::vector<std::size_t> CostliestFirst(const std::vector<Effect>& effects) {
+  std::vector<std::size_t> order(effects.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return RelativeFitCost(effects[a]) > RelativeFitCost(effects[b]);
+  });
+  return order;
+}
+
 bool FrfTwins(Effect a, Effect b) {
   auto delay = [](Effect e) { return e == Effect::kActuator || e == Effect::kSensorDelay; };
   return a != b && delay(a) && delay(b);

@@ -73,6 +73,10 @@ EffectSpec SpecFor(Effect e, const aeroelastic::WingModel& model);
 /// at every evaluation; mass and springs re-solve the modes.
 double RelativeFitCost(Effect e);
 
+/// The indices of `effects`, costliest fit first (RelativeFitCost; ties in their order):
+/// the order the fits are handed to workers, so that the workers end together.
+std::vector<std::size_t> CostliestFirst(const std::vector<Effect>& effects);
+
 /// Effects whose FRF signatures contain each other's, so that their pair cannot be
 /// identified from flap-to-sensor FRFs: a delay common to every output is the servo's
 /// own delay (e^{-i w tau} on every FRF, input or output side). Pairing the best single

@@ -172,15 +172,13 @@ SingleFits FitSingles(const DiagnosisSetup& s, const FitResult& none, const Diag
   end = std::min(end, o.candidates.size());
   begin = std::min(begin, end);
   const FitOptions warm = WarmStart(o, none);
+  const std::vector<Effect> effects(o.candidates.begin() + static_cast<std::ptrdiff_t>(begin),
+                                    o.candidates.begin() + static_cast<std::ptrdiff_t>(end));
   std::vector<Hypothesis> singles;
-  for (std::size_t i = begin; i < end; ++i) singles.push_back(Hypothesis{{o.candidates[i]}});
+  for (Effect e : effects) singles.push_back(Hypothesis{{e}});
   std::vector<StatusOr<FitResult>> fits(singles.size(), Status(StatusCode::kInternal, "not run"));
-  // The costliest first, so that the workers end together; results stay in candidate order.
-  std::vector<int> order(singles.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return RelativeFitCost(singles[a].effects[0]) > RelativeFitCost(singles[b].effects[0]);
-  });
+  // The costliest first; results stay in candidate order.
+  const std::vector<std::size_t> order = CostliestFirst(effects);
   ForEach(o.parallel_for, static_cast<int>(singles.size()),
           [&](int k) { fits[order[k]] = FitHypothesis(*s.forward, singles[order[k]], warm); });
   SingleFits out;
@@ -445,13 +443,11 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   // The written models' flutter points are kept for "before" and "after" below.
   std::vector<double> flutter_term(done.size(), 0.0), flutter_speed(done.size(), 0.0);
   std::vector<std::optional<FlutterPoint>> flutter_of(done.size());
-  flutter_of[0] = nominal_flutter;
+  flutter_of[0] = nominal_flutter;  // found beside the pair fits
   if (o.measured_flutter && o.flutter_speed_sigma > 0.0) {
     ForEach(o.parallel_for, static_cast<int>(done.size()), [&](int i) {
       flutter_speed[i] = std::nan("");
-      if (i == 0) {
-        if (!flutter_of[0]) flutter_of[0] = flutter_of_model(fm.nominal());
-      } else {
+      if (i > 0) {
         StatusOr<aeroelastic::WingModel> m = fm.ModelWith(done[i].hypothesis, done[i].values);
         if (!m.ok()) {
           flutter_of[i] = FlutterPoint{};
@@ -644,7 +640,7 @@ StatusOr<DiagnosisResult> ConcludeDiagnosis(const DiagnosisSetup& s, std::vector
   AEROMU_RETURN_IF_ERROR(fm.Predict(after.system, {}, all, &wa));
   res.held_out_chi2_windowed = {Metrics(d, windowed).chi2, Metrics(d, wa).chi2};
   // The written model's two figures, on the fits' workers (the nominal's ran beside the pairs).
-  res.flutter_before = flutter_of[0] ? *flutter_of[0] : flutter_of_model(fm.nominal());
+  res.flutter_before = *flutter_of[0];
   std::optional<double> alpha_after;
   ForEach(o.parallel_for, 2, [&](int i) {
     if (i == 0)

@@ -6,10 +6,10 @@
 
 #include "core/aeroelastic/frequency_response.h"
 #include "core/aero/aero_table.h"
-#include "core/common/pivoted_lu.h"
 #include "core/aero/lifting_line_operator_cache.h"
 #include "core/aero/strip_theory.h"
 #include "core/aeroelastic/tunnel_blockage.h"
+#include "core/common/pivoted_lu.h"
 
 namespace aeromu::diagnosis {
 
